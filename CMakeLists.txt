@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.22)
+project(qmp VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(QMP_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(QMP_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(QMP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(cmake/Dependencies.cmake)
+
+# One library per layer, so that the layering is enforced by the linker:
+# planners/ sees spaces/ only, robot/ sees no obstacles, problem/ wires all.
+function(qmp_layer name)
+  cmake_parse_arguments(L "" "" "DEPS" ${ARGN})
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
+  add_library(qmp_${name} STATIC ${srcs})
+  target_include_directories(qmp_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(qmp_${name} PUBLIC ${L_DEPS})
+  set_target_properties(qmp_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()
+
+qmp_layer(spaces DEPS qmp::ompl Eigen3::Eigen)
+qmp_layer(planners DEPS qmp_spaces)
+qmp_layer(robot DEPS Eigen3::Eigen urdfdom::urdfdom_model tinyxml2::tinyxml2)
+qmp_layer(collision DEPS qmp_robot qmp_spaces fcl assimp::assimp)
+qmp_layer(problem DEPS qmp_collision qmp_planners yaml-cpp nlohmann_json::nlohmann_json)
+qmp_layer(bench DEPS qmp_problem)
+
+add_library(qmp INTERFACE)
+target_link_libraries(qmp INTERFACE qmp_bench qmp_problem qmp_planners qmp_collision qmp_robot qmp_spaces)
+
+file(GLOB app_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/qmp/*.cpp)
+add_executable(qmp_cli ${app_srcs})
+set_target_properties(qmp_cli PROPERTIES OUTPUT_NAME qmp)
+target_link_libraries(qmp_cli PRIVATE qmp CLI11::CLI11)
+
+if(QMP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

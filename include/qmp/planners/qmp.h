@@ -1,0 +1,95 @@
+/// @file
+/// @brief QMP, the Quotient-space roadMap Planner (Orthey, Escande, Yoshida,
+/// IROS 2018), as an ompl::base::Planner.
+///
+/// The planner is given the levels M_1 ... M_K, coarse to fine, each an OMPL
+/// SpaceInformation with the validity checker of its nested robot. The
+/// problem definition is set on the last level (the full robot); start and
+/// goal of lower levels are its projections. The goal must be an
+/// ompl::base::GoalState (or a GoalStates with one state).
+///
+/// Algorithm 3 of the paper: level k+1 is created and pushed on the
+/// priority queue once level k first connects its start and goal; the queue
+/// pops the level of lowest density V_k = |G_k| / (mu(C_k) L_{k-1}).
+/// Level 1 is PRM (Algorithms 1 and 2); a level k > 1 samples
+/// SampleGraph(G_{k-1}) o Sample(C_k) (Algorithm 5).
+///
+/// Options beyond the paper, each a parameter so both can be measured:
+/// the plain metric and straight-line connect instead of the graph metric
+/// and graph connect, and lifting the lower solution path (on by default).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <ompl/base/Planner.h>
+
+namespace qmp::planners {
+
+enum class Metric { Graph, Plain };
+enum class ConnectStrategy { Graph, Straight };
+
+/// Every tunable of QMP, with the paper's values as defaults.
+struct QMPSettings {
+  unsigned nearestNeighbors{10};  ///< R
+  Metric metric{Metric::Graph};
+  ConnectStrategy connect{ConnectStrategy::Graph};
+  /// Heuristic (a): probability of sampling the lower shortest path.
+  double pathBias{0.8};
+  /// p = pathBias / (1 + n / pathBiasDecay), n = samples taken from the path.
+  double pathBiasDecay{500.0};
+  /// Heuristic (b): radius of the graph-thickening ball (0 turns it off).
+  double epsilon{0.01};
+  /// Beyond the paper: lift the lower solution path whenever it improves.
+  bool liftPath{true};
+  unsigned sideStepTries{8};      ///< side steps in the fibre per blocked point
+  double sideStepRadius{0.25};    ///< radius of the side steps, fibre units
+  unsigned maxSideStepPoints{4};  ///< blocked points per lift order
+};
+
+/// Statistics of one level, for progress reports and benchmarks.
+struct LevelStats {
+  std::size_t vertices{0};
+  std::size_t edges{0};
+  double totalLength{0.0};
+  std::size_t samples{0};
+  std::size_t invalidSamples{0};
+  std::size_t rejectedEdges{0};
+  bool solved{false};
+};
+
+class QMP : public ompl::base::Planner {
+ public:
+  /// @param levels M_1 ... M_K, coarse to fine; the last is the full robot.
+  /// @throws InputError if two consecutive levels are not a supported quotient.
+  explicit QMP(std::vector<ompl::base::SpaceInformationPtr> levels,
+               const std::string& name = "QMP");
+  ~QMP() override;
+
+  ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+  void clear() override;
+  void setup() override;
+  void getPlannerData(ompl::base::PlannerData& data) const override;
+
+  QMPSettings& settings() { return settings_; }
+  const QMPSettings& settings() const { return settings_; }
+  void setSettings(const QMPSettings& s) { settings_ = s; }
+
+  /// Reseeds the planner's own RNG; without it, the RNG is seeded from
+  /// ompl::RNG's global seed.
+  void setSeed(std::uint_fast32_t seed);
+
+  std::size_t levelCount() const;
+  std::vector<LevelStats> levelStats() const;
+  /// Why the last solve() failed, empty if it succeeded.
+  const std::string& failureReason() const { return failureReason_; }
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+  QMPSettings settings_;
+  std::string failureReason_;
+};
+
+}  // namespace qmp::planners

@@ -1,0 +1,25 @@
+/// @file
+/// @brief Built-in problems with analytic geometry (no meshes):
+///   builtin:hypercube-N (3 <= N <= 100), builtin:planar-arm,
+///   builtin:nonsimple, builtin:spurious, builtin:double-l.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "qmp/problem/problem.h"
+
+namespace qmp::problem {
+
+struct BuiltinOptions {
+  double delta{1.2};  ///< clearance inflation of disk/sphere levels
+};
+
+/// True if `name` starts with "builtin:".
+bool isBuiltinName(const std::string& name);
+/// The names accepted by makeBuiltin (hypercube listed as "builtin:hypercube-N").
+std::vector<std::string> builtinNames();
+/// @throws InputError for an unknown name or an N out of range.
+Problem makeBuiltin(const std::string& name, const BuiltinOptions& options = {});
+
+}  // namespace qmp::problem

@@ -1,0 +1,53 @@
+/// @file
+/// @brief A planning problem, fully wired: levels, start, goal, certifier.
+///
+/// problem/ is the one layer that wires the others: it builds each level's
+/// SpaceInformation with the validity checker of its nested robot, and
+/// hands the planners nothing but OMPL objects.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/PathGeometric.h>
+
+namespace qmp::problem {
+
+/// One level M_k: the nested robot's name, and its space with its checker.
+struct Level {
+  std::string name;
+  ompl::base::SpaceInformationPtr si;
+};
+
+/// The result of certifying a path.
+struct Certificate {
+  bool valid{false};
+  double resolution{0.0};  ///< metres of largest robot-point displacement
+  std::size_t checks{0};
+  std::string reason;  ///< empty when valid: which segment failed and why
+};
+
+struct Problem {
+  std::string name;
+  std::vector<Level> levels;  ///< coarse to fine; levels.back() is the full robot
+  /// Start and goal of the full robot, in the order of
+  /// StateSpace::copyFromReals of levels.back().si.
+  std::vector<double> start, goal;
+  /// Names of the full robot's coordinates (same order as start/goal).
+  std::vector<std::string> coordinateNames;
+  /// Defaults for the planners' heuristics on this problem.
+  double epsilon{0.01};  ///< 0.01 free-floating, 0.1 fixed-base (paper)
+  double delta{1.2};     ///< clearance inflation of the sphere/disk level, if any
+  /// Re-checks a path of the full robot at a fine resolution (metres).
+  std::function<Certificate(const ompl::geometric::PathGeometric&)> certify;
+
+  const ompl::base::SpaceInformationPtr& full() const { return levels.back().si; }
+  std::vector<ompl::base::SpaceInformationPtr> levelSpaces() const;
+  ompl::base::ScopedState<> startState() const;
+  ompl::base::ScopedState<> goalState() const;
+};
+
+}  // namespace qmp::problem

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Installs the Debian packages qmp builds against (needs root or sudo).
+set -euo pipefail
+SUDO=""
+if [ "$(id -u)" != 0 ]; then SUDO=sudo; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update
+$SUDO apt-get install -y --no-install-recommends \
+  cmake ninja-build g++ \
+  libompl-dev ompl-demos libfcl-dev libeigen3-dev liburdfdom-dev libtinyxml2-dev \
+  libassimp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev \
+  libboost-serialization-dev libboost-filesystem-dev libboost-system-dev \
+  libgtest-dev libgmock-dev libbenchmark-dev
