@@ -19,11 +19,13 @@
 /// and graph connect, and lifting the lower solution path (on by default).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include <ompl/base/Planner.h>
+#include <ompl/geometric/PathGeometric.h>
 
 namespace qmp::planners {
 
@@ -46,7 +48,18 @@ struct QMPSettings {
   unsigned sideStepTries{8};      ///< side steps in the fibre per blocked point
   double sideStepRadius{0.25};    ///< radius of the side steps, fibre units
   unsigned maxSideStepPoints{4};  ///< blocked points per lift order
+  /// Paper (Algorithm 2): connect q_rand to all R neighbours, even those
+  /// already in its component. false skips them (fewer motion checks, a
+  /// sparser roadmap).
+  bool connectWithinComponent{true};
+  /// Growth calls of a solved level between two updates of its shortest
+  /// path p_k (an improved p_k is lifted to the level above).
+  unsigned pathRefreshInterval{64};
 };
+
+/// Re-checks a solution of the full robot; returns the index of the first
+/// failing segment, or -1 if the path is certified.
+using PathCertifier = std::function<int(const ompl::geometric::PathGeometric&)>;
 
 /// Statistics of one level, for progress reports and benchmarks.
 struct LevelStats {
@@ -67,6 +80,7 @@ class QMP : public ompl::base::Planner {
                const std::string& name = "QMP");
   ~QMP() override;
 
+  using ompl::base::Planner::solve;
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
   void clear() override;
   void setup() override;
@@ -75,6 +89,10 @@ class QMP : public ompl::base::Planner {
   QMPSettings& settings() { return settings_; }
   const QMPSettings& settings() const { return settings_; }
   void setSettings(const QMPSettings& s) { settings_ = s; }
+
+  /// A path of the full robot is returned only if this check passes;
+  /// otherwise the failing edge leaves the roadmap and the search goes on.
+  void setPathCertifier(PathCertifier certifier);
 
   /// Reseeds the planner's own RNG; without it, the RNG is seeded from
   /// ompl::RNG's global seed.

@@ -1,0 +1,404 @@
+#include "level.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
+
+#include "qmp/spaces/sampling.h"
+
+namespace qmp::planners {
+namespace ob = ompl::base;
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kTiny = 1e-12;
+// The graph metric re-ranks this many times R candidates of the plain
+// metric (see graph_search.h for the one-Dijkstra-per-query design).
+constexpr unsigned kCandidateFactor = 3;
+}  // namespace
+
+Level::Level(std::size_t index, ob::SpaceInformationPtr si, Level* lower,
+             const QMPSettings& settings, ompl::RNG& rng, AtomicStats& progress)
+    : index_(index),
+      si_(std::move(si)),
+      quotient_(si_->getStateSpace(), lower ? lower->si_->getStateSpace() : nullptr),
+      lower_(lower),
+      settings_(settings),
+      rng_(rng),
+      progress_(progress),
+      graph_(si_->getStateSpace()),
+      nn_(std::make_shared<ompl::NearestNeighborsGNATNoThreadSafety<VertexId>>()),
+      qRand_(si_->getStateSpace()),
+      qNext_(si_->getStateSpace()),
+      qTmp_(si_->getStateSpace()),
+      lastValid_(si_->getStateSpace()),
+      fibreA_(quotient_.fibre()),
+      fibreB_(quotient_.fibre()),
+      fibreC_(quotient_.fibre()),
+      fibreD_(quotient_.fibre()) {
+  if (lower_ != nullptr) base_ = spaces::OwnedState(lower_->si_->getStateSpace());
+  nn_->setDistanceFunction([this](const VertexId& a, const VertexId& b) {
+    return si_->distance(graph_.state(a), graph_.state(b));
+  });
+}
+
+void Level::init(const ob::State* start, const ob::State* goal) {
+  const GraphPoint sa = lower_ ? GraphPoint::atVertex(lower_->start_) : GraphPoint{};
+  const GraphPoint ga = lower_ ? GraphPoint::atVertex(lower_->goal_) : GraphPoint{};
+  start_ = graph_.addVertex(start, sa);
+  addToNN(start_);
+  goal_ = graph_.addVertex(goal, ga);
+  addToNN(goal_);
+  publish();
+}
+
+double Level::density() const {
+  const auto n = static_cast<double>(graph_.vertexCount());
+  if (lower_ == nullptr) return n / std::max(si_->getSpaceMeasure(), kTiny);
+  return n / (std::max(quotient_.fibreMeasure(), kTiny) *
+              std::max(lower_->graph_.totalLength(), kTiny));
+}
+
+void Level::addToNN(VertexId v) { nn_->add(v); }
+
+void Level::publish() {
+  progress_.vertices.store(graph_.vertexCount(), std::memory_order_relaxed);
+  progress_.edges.store(graph_.edgeCount(), std::memory_order_relaxed);
+}
+
+LevelStats Level::stats() const {
+  LevelStats s = stats_;
+  s.vertices = graph_.vertexCount();
+  s.edges = graph_.edgeCount();
+  s.totalLength = graph_.totalLength();
+  s.solved = solved_;
+  return s;
+}
+
+// --- sampling -------------------------------------------------------------
+
+GraphPoint Level::sampleLowerPath() {
+  const Level& L = *lower_;
+  ++pathSamples_;
+  if (L.pathEdges_.empty()) return GraphPoint::atVertex(L.pathVertices_.front());
+  const double u = rng_.uniformReal(0.0, L.pathLength_);
+  auto it = std::upper_bound(L.pathPrefix_.begin(), L.pathPrefix_.end(), u);
+  std::size_t i = it == L.pathPrefix_.begin() ? 0 : std::size_t(it - L.pathPrefix_.begin()) - 1;
+  i = std::min(i, L.pathEdges_.size() - 1);
+  const double len = L.pathPrefix_[i + 1] - L.pathPrefix_[i];
+  const double f = len > kTiny ? std::clamp((u - L.pathPrefix_[i]) / len, 0.0, 1.0) : 0.0;
+  const EdgeId e = L.pathEdges_[i];
+  const double t = L.graph_.edge(e).a == L.pathVertices_[i] ? f : 1.0 - f;
+  return GraphPoint::onEdge(e, t);
+}
+
+GraphPoint Level::sampleBundle() {
+  GraphPoint anchor;
+  const double p =
+      settings_.pathBias / (1.0 + static_cast<double>(pathSamples_) / settings_.pathBiasDecay);
+  if (lower_->solved_ && settings_.pathBias > 0.0 && rng_.uniform01() < p) {
+    anchor = sampleLowerPath();
+  } else {
+    anchor = lower_->graph_.sampleRVE(rng_);
+  }
+  lower_->graph_.pointState(anchor, base_.get());
+  if (settings_.epsilon > 0.0) {
+    spaces::perturbInBall(*lower_->si_->getStateSpace(), rng_, settings_.epsilon, base_.get());
+  }
+  spaces::sampleUniform(*quotient_.fibre(), rng_, fibreA_.get());
+  quotient_.lift(base_.get(), fibreA_.get(), qRand_.get());
+  return anchor;
+}
+
+// --- growing --------------------------------------------------------------
+
+void Level::grow(const ob::PlannerTerminationCondition& ptc) {
+  ++stats_.samples;
+  ++growsSincePath_;
+  GraphPoint anchor;
+  if (lower_ == nullptr) {
+    spaces::sampleUniform(*si_->getStateSpace(), rng_, qRand_.get());
+  } else {
+    anchor = sampleBundle();
+    // A thickened base can leave the lower free space; by the necessary
+    // condition of nested robots (Theorem 1) the lift is then infeasible,
+    // and the nested robot's check is the cheaper one.
+    if (settings_.epsilon > 0.0 && !lower_->si_->isValid(base_.get())) {
+      ++stats_.invalidSamples;
+      return;
+    }
+  }
+  if (!si_->satisfiesBounds(qRand_.get()) || !si_->isValid(qRand_.get())) {
+    ++stats_.invalidSamples;
+    return;
+  }
+  const VertexId v = graph_.addVertex(qRand_.get(), anchor);
+  neighbours(v);
+  addToNN(v);
+  for (const auto& [d, n] : ranked_) {
+    (void)d;
+    if (ptc) break;
+    if (!settings_.connectWithinComponent && graph_.sameComponent(n, v)) continue;
+    if (lower_ == nullptr || settings_.connect == ConnectStrategy::Straight) {
+      connectStraight(n, v, ptc);
+    } else {
+      connectAlongGraph(n, v);
+    }
+  }
+  publish();
+}
+
+void Level::neighbours(VertexId v) {
+  ranked_.clear();
+  if (nn_->size() == 0) return;
+  const unsigned R = settings_.nearestNeighbors;
+  const bool graphMetric = lower_ != nullptr && settings_.metric == Metric::Graph;
+  const bool graphConnect = lower_ != nullptr && settings_.connect == ConnectStrategy::Graph;
+  nn_->nearestK(v, graphMetric ? kCandidateFactor * R : R, candidates_);
+  if (!graphMetric && !graphConnect) {
+    for (VertexId c : candidates_)
+      ranked_.emplace_back(si_->distance(graph_.state(c), graph_.state(v)), c);
+    return;
+  }
+  // One bounded Dijkstra on G_{k-1} from q_rand's anchor to all candidates.
+  const Roadmap& lowerGraph = lower_->graph_;
+  const GraphPoint& source = graph_.anchor(v);
+  const VertexId comp = lowerGraph.component(source);
+  targets_.clear();
+  for (VertexId c : candidates_) {
+    if (lowerGraph.component(graph_.anchor(c)) == comp) targets_.push_back(graph_.anchor(c));
+  }
+  lowerSearch_.run(lowerGraph, source, targets_);
+  quotient_.projectFibre(graph_.state(v), fibreA_.get());
+  const auto& fibre = *quotient_.fibre();
+  for (VertexId c : candidates_) {
+    const GraphPoint& a = graph_.anchor(c);
+    if (lowerGraph.component(a) != comp) continue;
+    const double dg = lowerSearch_.distance(a);
+    if (dg == kInf) continue;
+    double d;
+    if (graphMetric) {
+      quotient_.projectFibre(graph_.state(c), fibreB_.get());
+      d = dg + fibre.distance(fibreA_.get(), fibreB_.get());
+    } else {
+      d = si_->distance(graph_.state(c), graph_.state(v));
+    }
+    ranked_.emplace_back(d, c);
+  }
+  const std::size_t keep = std::min<std::size_t>(R, ranked_.size());
+  std::partial_sort(ranked_.begin(), ranked_.begin() + keep, ranked_.end());
+  ranked_.resize(keep);
+}
+
+VertexId Level::extend(VertexId prev, const ob::State* state, GraphPoint anchor) {
+  const VertexId v = graph_.addVertex(state, anchor);
+  addToNN(v);
+  graph_.addEdge(prev, v, si_->distance(graph_.state(prev), state));
+  return v;
+}
+
+std::pair<VertexId, bool> Level::step(VertexId prev, const ob::State* target, GraphPoint prevAnchor,
+                                      GraphPoint targetAnchor, VertexId existing) {
+  std::pair<ob::State*, double> lv{lastValid_.get(), 0.0};
+  if (si_->checkMotion(graph_.state(prev), target, lv)) {
+    if (existing != kNone) {
+      if (existing != prev)
+        graph_.addEdge(prev, existing, si_->distance(graph_.state(prev), target));
+      return {existing, true};
+    }
+    return {extend(prev, target, targetAnchor), true};
+  }
+  ++stats_.rejectedEdges;
+  // Algorithm 2: the edge grows up to the last valid configuration.
+  if (lv.second > kTiny && si_->distance(graph_.state(prev), lastValid_.get()) > kTiny) {
+    return {extend(prev, lastValid_.get(), between(prevAnchor, targetAnchor, lv.second)), false};
+  }
+  return {prev, false};
+}
+
+void Level::connectStraight(VertexId from, VertexId to, const ob::PlannerTerminationCondition&) {
+  step(from, graph_.state(to), graph_.anchor(from), graph_.anchor(to), to);
+}
+
+void Level::connectAlongGraph(VertexId from, VertexId to) {
+  // lowerSearch_ holds the Dijkstra from `to`'s anchor (see neighbours()).
+  const Roadmap& lowerGraph = lower_->graph_;
+  const GraphPoint fromAnchor = graph_.anchor(from);
+  const double total = lowerSearch_.distance(fromAnchor);
+  if (total == kInf) return;
+  lowerSearch_.route(fromAnchor, route_);
+  std::reverse(route_.begin(), route_.end());  // now from `from` towards `to`
+  quotient_.projectFibre(graph_.state(from), fibreA_.get());
+  quotient_.projectFibre(graph_.state(to), fibreB_.get());
+  VertexId prev = from;
+  GraphPoint prevAnchor = fromAnchor;
+  for (VertexId u : route_) {
+    const double s = total > kTiny ? 1.0 - lowerSearch_.vertexDistance(u) / total : 0.0;
+    quotient_.fibre()->interpolate(fibreA_.get(), fibreB_.get(), std::clamp(s, 0.0, 1.0),
+                                   fibreC_.get());
+    quotient_.lift(lowerGraph.state(u), fibreC_.get(), qNext_.get());
+    const auto [v, ok] = step(prev, qNext_.get(), prevAnchor, GraphPoint::atVertex(u), kNone);
+    if (!ok) return;
+    prev = v;
+    prevAnchor = GraphPoint::atVertex(u);
+  }
+  step(prev, graph_.state(to), prevAnchor, graph_.anchor(to), to);
+}
+
+EdgeId Level::edgeBetween(const Roadmap& g, VertexId a, VertexId b) const {
+  EdgeId best = kNone;
+  double bestLength = kInf;
+  for (EdgeId e : g.incident(a)) {
+    if (g.other(e, a) == b && g.edge(e).length < bestLength) {
+      best = e;
+      bestLength = g.edge(e).length;
+    }
+  }
+  return best;
+}
+
+GraphPoint Level::between(const GraphPoint& p, const GraphPoint& q, double f) const {
+  if (lower_ == nullptr || !p.valid() || !q.valid()) return p;
+  const Roadmap& g = lower_->graph_;
+  const GraphPoint nearer = f < 0.5 ? p : q;
+  if (p.isVertex() && q.isVertex()) {
+    if (p.vertex == q.vertex) return p;
+    const EdgeId e = edgeBetween(g, p.vertex, q.vertex);
+    if (e == kNone) return nearer;
+    return GraphPoint::onEdge(e, g.edge(e).a == p.vertex ? f : 1.0 - f);
+  }
+  if (!p.isVertex() && q.isVertex()) {
+    const auto& e = g.edge(p.edge);
+    if (e.a != q.vertex && e.b != q.vertex) return nearer;
+    const double tq = e.a == q.vertex ? 0.0 : 1.0;
+    return GraphPoint::onEdge(p.edge, p.t + f * (tq - p.t));
+  }
+  if (p.isVertex() && !q.isVertex()) {
+    const auto& e = g.edge(q.edge);
+    if (e.a != p.vertex && e.b != p.vertex) return nearer;
+    const double tp = e.a == p.vertex ? 0.0 : 1.0;
+    return GraphPoint::onEdge(q.edge, tp + f * (q.t - tp));
+  }
+  if (p.edge != q.edge) return nearer;
+  return GraphPoint::onEdge(p.edge, p.t + f * (q.t - p.t));
+}
+
+// --- solutions ------------------------------------------------------------
+
+bool Level::updatePath() {
+  growsSincePath_ = 0;
+  targets_.assign(1, GraphPoint::atVertex(goal_));
+  selfSearch_.run(graph_, GraphPoint::atVertex(start_), targets_);
+  const double d = selfSearch_.distance(GraphPoint::atVertex(goal_));
+  if (d == kInf) return false;
+  const bool improved = pathVertices_.empty() || d < pathLength_ - 1e-9 * std::max(1.0, d);
+  if (!improved) return false;
+  selfSearch_.route(GraphPoint::atVertex(goal_), route_);
+  pathVertices_.clear();
+  pathVertices_.push_back(start_);
+  pathVertices_.insert(pathVertices_.end(), route_.begin(), route_.end());
+  if (goal_ != start_) pathVertices_.push_back(goal_);
+  pathEdges_.clear();
+  pathPrefix_.assign(1, 0.0);
+  for (std::size_t i = 0; i + 1 < pathVertices_.size(); ++i) {
+    const EdgeId e = edgeBetween(graph_, pathVertices_[i], pathVertices_[i + 1]);
+    pathEdges_.push_back(e);
+    pathPrefix_.push_back(pathPrefix_.back() + graph_.edge(e).length);
+  }
+  pathLength_ = d;
+  return true;
+}
+
+void Level::rejectPathSegment(std::size_t segment) {
+  if (segment < pathEdges_.size()) graph_.removeEdge(pathEdges_[segment]);
+  pathVertices_.clear();
+  pathEdges_.clear();
+  pathPrefix_.clear();
+  pathLength_ = 0.0;
+  solved_ = false;
+  publish();
+}
+
+// --- lifting the lower path ---------------------------------------------
+
+void Level::fibreAlongPath(int order, std::size_t waypoint, bool /*second*/, ob::State* c) {
+  // Waypoints: 0 fibre first, 1 fibre last, 2 together (see liftOrder).
+  const Level& L = *lower_;
+  double s = 0.0;
+  if (order == 0) {
+    s = 1.0;
+  } else if (order == 1) {
+    s = 0.0;
+  } else {
+    s = L.pathLength_ > kTiny ? L.pathPrefix_[waypoint] / L.pathLength_ : 1.0;
+  }
+  quotient_.fibre()->interpolate(fibreA_.get(), fibreB_.get(), s, c);
+}
+
+bool Level::liftOrder(int order, const ob::PlannerTerminationCondition& ptc) {
+  const auto& P = lower_->pathVertices_;
+  const std::size_t n = P.size() - 1;
+  quotient_.projectFibre(graph_.state(start_), fibreA_.get());
+  quotient_.projectFibre(graph_.state(goal_), fibreB_.get());
+  // Fibre first: rotate the fibre at the start, then follow the path.
+  // Fibre last: follow the path with the start fibre, then move it.
+  // Together: move the fibre along the path in proportion to its length.
+  const std::size_t count = order == 2 ? n : n + 1;
+  VertexId prev = start_;
+  GraphPoint prevAnchor = GraphPoint::atVertex(P[0]);
+  unsigned blocked = 0;
+  for (std::size_t j = 0; j < count; ++j) {
+    if (ptc) return false;
+    std::size_t idx = order == 0 ? j : (order == 1 ? std::min(j + 1, n) : j + 1);
+    const bool last = j + 1 == count;
+    const ob::State* target = graph_.state(goal_);
+    if (!last) {
+      fibreAlongPath(order, idx, false, fibreC_.get());
+      quotient_.lift(lower_->graph_.state(P[idx]), fibreC_.get(), qNext_.get());
+      target = qNext_.get();
+      if (si_->distance(graph_.state(prev), target) < kTiny) continue;
+    }
+    const GraphPoint targetAnchor = GraphPoint::atVertex(P[idx]);
+    const auto [v, ok] = step(prev, target, prevAnchor, targetAnchor, last ? goal_ : kNone);
+    if (ok) {
+      prev = v;
+      prevAnchor = targetAnchor;
+      continue;
+    }
+    // Blocked: side steps in the fibre near the blocking point.
+    if (blocked++ >= settings_.maxSideStepPoints) return false;
+    const GraphPoint blockAnchor = graph_.anchor(v);
+    bool passed = false;
+    for (unsigned t = 0; t < settings_.sideStepTries && !ptc && !passed; ++t) {
+      quotient_.projectFibre(graph_.state(v), fibreD_.get());
+      spaces::perturbInBall(*quotient_.fibre(), rng_, settings_.sideStepRadius, fibreD_.get());
+      quotient_.project(graph_.state(v), base_.get());
+      quotient_.lift(base_.get(), fibreD_.get(), qTmp_.get());
+      if (!si_->isValid(qTmp_.get()) || !si_->checkMotion(graph_.state(v), qTmp_.get()) ||
+          !si_->checkMotion(qTmp_.get(), target)) {
+        continue;
+      }
+      const VertexId side = extend(v, qTmp_.get(), blockAnchor);
+      if (last) {
+        graph_.addEdge(side, goal_, si_->distance(qTmp_.get(), target));
+        prev = goal_;
+      } else {
+        prev = extend(side, target, targetAnchor);
+      }
+      prevAnchor = targetAnchor;
+      passed = true;
+    }
+    if (!passed) return false;
+  }
+  return connected();
+}
+
+void Level::liftLowerPath(const ob::PlannerTerminationCondition& ptc) {
+  if (lower_ == nullptr || lower_->pathVertices_.empty()) return;
+  for (int order = 0; order < 3 && !connected() && !ptc; ++order) liftOrder(order, ptc);
+  publish();
+}
+
+}  // namespace qmp::planners

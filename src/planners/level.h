@@ -1,0 +1,124 @@
+// One level of QMP: the quotient-space roadmap Q_k of the paper,
+// {q^I_k, q^G_k, C_k, M_k, G_k, p_k, V_k, Q_{k-1}}, with GrowQMP
+// (Algorithm 5), the graph metric, the graph connect, and the lifting of
+// the lower solution path. Private to planners/.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <vector>
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/datastructures/NearestNeighbors.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "qmp/planners/graph_search.h"
+#include "qmp/planners/qmp.h"
+#include "qmp/planners/roadmap.h"
+#include "qmp/spaces/owned_state.h"
+#include "qmp/spaces/quotient_space.h"
+
+namespace qmp::planners {
+
+/// Counters that a progress thread may read while the planner runs.
+struct AtomicStats {
+  std::atomic<std::size_t> vertices{0}, edges{0};
+};
+
+class Level {
+ public:
+  Level(std::size_t index, ompl::base::SpaceInformationPtr si, Level* lower,
+        const QMPSettings& settings, ompl::RNG& rng, AtomicStats& progress);
+
+  /// Adds start and goal (the projections of the full robot's) as the
+  /// first two vertices.
+  void init(const ompl::base::State* start, const ompl::base::State* goal);
+
+  /// V_k = |G_k| / (mu(C_k) L_{k-1}), and |G_1| / mu(M_1) on level 1.
+  double density() const;
+
+  /// One call of GrowPRM (level 1) or GrowQMP (level k > 1).
+  void grow(const ompl::base::PlannerTerminationCondition& ptc);
+
+  /// True once start and goal are in one component (union-find).
+  bool connected() const { return graph_.sameComponent(start_, goal_); }
+  /// Recomputes p_k, the shortest path on G_k. Returns true if it is new or
+  /// shorter than before.
+  bool updatePath();
+  /// Lifts the lower level's solution path in the three fibre orders
+  /// (fibre first, fibre last, together), with side steps.
+  void liftLowerPath(const ompl::base::PlannerTerminationCondition& ptc);
+  /// Takes the path's edge `segment` out of G_k after a failed re-check.
+  void rejectPathSegment(std::size_t segment);
+
+  bool solved() const { return solved_; }
+  void setSolved(bool s) { solved_ = s; }
+  const std::vector<VertexId>& path() const { return pathVertices_; }
+  double pathLength() const { return pathLength_; }
+  const Roadmap& graph() const { return graph_; }
+  const ompl::base::SpaceInformationPtr& si() const { return si_; }
+  const spaces::QuotientSpace& quotient() const { return quotient_; }
+  std::size_t index() const { return index_; }
+  LevelStats stats() const;
+  /// Growth calls since the last path update, for the refresh policy.
+  std::size_t growsSincePathUpdate() const { return growsSincePath_; }
+
+ private:
+  std::size_t index_;
+  ompl::base::SpaceInformationPtr si_;
+  spaces::QuotientSpace quotient_;
+  Level* lower_;
+  const QMPSettings& settings_;
+  ompl::RNG& rng_;
+  AtomicStats& progress_;
+
+  Roadmap graph_;
+  std::shared_ptr<ompl::NearestNeighbors<VertexId>> nn_;
+  GraphSearch lowerSearch_;  // on G_{k-1}
+  GraphSearch selfSearch_;   // on G_k
+  VertexId start_{kNone}, goal_{kNone};
+  bool solved_{false};
+
+  std::vector<VertexId> pathVertices_;
+  std::vector<EdgeId> pathEdges_;
+  std::vector<double> pathPrefix_;  // cumulative length at each path vertex
+  double pathLength_{0.0};
+  std::size_t pathSamples_{0};  // samples drawn from the lower path
+  std::size_t growsSincePath_{0};
+
+  LevelStats stats_;
+
+  // Scratch, allocated once: the hot loop allocates nothing but the
+  // states of new vertices.
+  spaces::OwnedState qRand_, qNext_, qTmp_, lastValid_;
+  spaces::OwnedState base_, fibreA_, fibreB_, fibreC_, fibreD_;
+  std::vector<VertexId> candidates_, route_;
+  std::vector<GraphPoint> targets_;
+  std::vector<std::pair<double, VertexId>> ranked_;
+
+  void sampleLevel1();
+  GraphPoint sampleBundle();
+  GraphPoint sampleLowerPath();
+  void neighbours(VertexId v);
+  void connectStraight(VertexId from, VertexId to,
+                       const ompl::base::PlannerTerminationCondition& ptc);
+  void connectAlongGraph(VertexId from, VertexId to);
+  /// Adds `state` (reached from vertex `prev`) as a vertex with an edge.
+  VertexId extend(VertexId prev, const ompl::base::State* state, GraphPoint anchor);
+  /// Checks prev -> target; on success adds the target (or links the
+  /// existing vertex `existing`); on failure adds the last valid state.
+  /// Returns the vertex reached and whether the whole motion was valid.
+  std::pair<VertexId, bool> step(VertexId prev, const ompl::base::State* target,
+                                 GraphPoint prevAnchor, GraphPoint targetAnchor, VertexId existing);
+  /// A point a fraction f of the way between two points of G_{k-1} that
+  /// share an edge (or a vertex).
+  GraphPoint between(const GraphPoint& p, const GraphPoint& q, double f) const;
+  EdgeId edgeBetween(const Roadmap& g, VertexId a, VertexId b) const;
+  bool liftOrder(int order, const ompl::base::PlannerTerminationCondition& ptc);
+  void fibreAlongPath(int order, std::size_t waypoint, bool second, ompl::base::State* c);
+  void addToNN(VertexId v);
+  void publish();
+};
+
+}  // namespace qmp::planners

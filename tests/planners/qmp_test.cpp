@@ -1,0 +1,289 @@
+// QMP on small problems built here from OMPL spaces and lambdas (the
+// planner layer sees nothing else); the built-in problems are tested in
+// tests/problem.
+#include <cmath>
+#include <set>
+
+#include <gtest/gtest.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/util/Console.h>
+
+#include "qmp/error.h"
+#include "qmp/planners/qmp.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using qmp::planners::QMP;
+
+namespace {
+
+double coord(const ob::State* s, unsigned i) {
+  return s->as<ob::RealVectorStateSpace::StateType>()->values[i];
+}
+
+/// The hypercube corridor of OMPL's multilevel demos on the first n coords.
+bool hypercubeValid(const ob::State* s, unsigned n, double w = 0.1) {
+  int k = -1;
+  for (unsigned i = 0; i < n; ++i)
+    if (coord(s, i) > w) k = int(i);
+  for (int i = 0; i < k; ++i)
+    if (coord(s, unsigned(i)) < 1.0 - w) return false;
+  return true;
+}
+
+ob::SpaceInformationPtr realLevel(unsigned n, std::function<bool(const ob::State*)> valid,
+                                  double lo = 0.0, double hi = 1.0, double resolution = 0.005) {
+  auto space = std::make_shared<ob::RealVectorStateSpace>(n);
+  space->setBounds(lo, hi);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker(
+      [si = si.get(), valid](const ob::State* s) { return si->satisfiesBounds(s) && valid(s); });
+  si->setStateValidityCheckingResolution(resolution);
+  si->setup();
+  return si;
+}
+
+std::vector<ob::SpaceInformationPtr> hypercube(unsigned N) {
+  std::vector<ob::SpaceInformationPtr> levels;
+  for (unsigned n = 2; n <= N; ++n) {
+    levels.push_back(realLevel(n, [n](const ob::State* s) { return hypercubeValid(s, n); }));
+  }
+  return levels;
+}
+
+/// A 2-D maze: three walls of thickness 0.02 with alternating gaps.
+bool mazeValid(const ob::State* s) {
+  const double x = coord(s, 0), y = coord(s, 1);
+  for (int i = 1; i <= 3; ++i) {
+    const double wx = 0.25 * i;
+    const bool gapLow = (i % 2) == 1;
+    if (std::abs(x - wx) < 0.01) {
+      if (gapLow ? y > 0.1 : y < 0.9) return false;
+    }
+  }
+  return true;
+}
+
+ob::ProblemDefinitionPtr problem(const ob::SpaceInformationPtr& si, std::vector<double> start,
+                                 std::vector<double> goal) {
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<> s(si->getStateSpace()), g(si->getStateSpace());
+  s = start;
+  g = goal;
+  pdef->setStartAndGoalStates(s, g);
+  return pdef;
+}
+
+/// Every state valid and every segment valid under the full robot's motion
+/// validator at a 1 mm re-check.
+void expectValidPath(const og::PathGeometric& path, const ob::SpaceInformationPtr& si,
+                     const std::function<bool(const ob::State*)>& valid) {
+  ASSERT_GE(path.getStateCount(), 2u);
+  auto s = si->allocState();
+  for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i) {
+    const double d = si->distance(path.getState(i), path.getState(i + 1));
+    const int steps = std::max(1, int(std::ceil(d / 0.001)));
+    for (int j = 0; j <= steps; ++j) {
+      si->getStateSpace()->interpolate(path.getState(i), path.getState(i + 1), double(j) / steps,
+                                       s);
+      ASSERT_TRUE(valid(s)) << "segment " << i << " step " << j;
+    }
+  }
+  si->freeState(s);
+}
+
+/// The first segment that fails a 1 mm re-check, or -1.
+int firstInvalidSegment(const og::PathGeometric& path, const ob::SpaceInformationPtr& si,
+                        const std::function<bool(const ob::State*)>& valid) {
+  ob::ScopedState<> s(si->getStateSpace());
+  for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i) {
+    const double d = si->distance(path.getState(i), path.getState(i + 1));
+    const int steps = std::max(1, int(std::ceil(d / 0.001)));
+    for (int j = 0; j <= steps; ++j) {
+      si->getStateSpace()->interpolate(path.getState(i), path.getState(i + 1), double(j) / steps,
+                                       s.get());
+      if (!valid(s.get())) return int(i);
+    }
+  }
+  return -1;
+}
+
+/// Discrete motion checks can clip an obstacle's corner by less than
+/// their step; the certifier makes QMP return only paths that pass the
+/// 1 mm re-check, as problem/ does with its certifier.
+void certifyWith(QMP& planner, const ob::SpaceInformationPtr& si,
+                 std::function<bool(const ob::State*)> valid) {
+  planner.setPathCertifier(
+      [si, valid](const og::PathGeometric& path) { return firstInvalidSegment(path, si, valid); });
+}
+
+std::vector<double> ones(unsigned n, double v) { return std::vector<double>(n, v); }
+
+class QuietOmpl : public ::testing::Test {
+ protected:
+  void SetUp() override { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); }
+};
+
+}  // namespace
+
+using QMPTest = QuietOmpl;
+
+TEST_F(QMPTest, SolvesHypercube10InFiveOfFiveSeedsWithValidPaths) {
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    auto levels = hypercube(10);
+    auto top = levels.back();
+    QMP planner(levels);
+    planner.setSeed(seed);
+    certifyWith(planner, top, [](const ob::State* s) { return hypercubeValid(s, 10); });
+    planner.setProblemDefinition(problem(top, ones(10, 0.0), ones(10, 1.0)));
+    planner.setup();
+    const auto status = planner.solve(30.0);
+    ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION)
+        << "seed " << seed << ": " << planner.failureReason();
+    auto path = planner.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
+    expectValidPath(*path, top, [](const ob::State* s) { return hypercubeValid(s, 10); });
+  }
+}
+
+TEST_F(QMPTest, SolvesHypercube6WithoutPathLiftingAndWithPlainMetricAndStraightConnect) {
+  for (int variant = 0; variant < 3; ++variant) {
+    auto levels = hypercube(6);
+    QMP planner(levels);
+    planner.setSeed(11);
+    planner.settings().liftPath = false;
+    if (variant >= 1) planner.params().setParam("metric", "plain");
+    if (variant >= 2) planner.params().setParam("connect", "straight");
+    certifyWith(planner, levels.back(), [](const ob::State* s) { return hypercubeValid(s, 6); });
+    planner.setProblemDefinition(problem(levels.back(), ones(6, 0.0), ones(6, 1.0)));
+    planner.setup();
+    ASSERT_EQ(planner.solve(60.0), ob::PlannerStatus::EXACT_SOLUTION)
+        << "variant " << variant << ": " << planner.failureReason();
+    auto path = planner.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
+    expectValidPath(*path, levels.back(), [](const ob::State* s) { return hypercubeValid(s, 6); });
+  }
+}
+
+TEST_F(QMPTest, OneLevelIsPrmAndSolvesWhatOmplsPrmSolves) {
+  auto si = realLevel(2, mazeValid);
+  og::PRM prm(si);
+  prm.setProblemDefinition(problem(si, {0.05, 0.5}, {0.95, 0.5}));
+  prm.setup();
+  ASSERT_EQ(prm.solve(ob::timedPlannerTerminationCondition(20.0)),
+            ob::PlannerStatus::EXACT_SOLUTION);
+
+  QMP qmp({si});
+  qmp.setSeed(5);
+  certifyWith(qmp, si, mazeValid);
+  qmp.setProblemDefinition(problem(si, {0.05, 0.5}, {0.95, 0.5}));
+  qmp.setup();
+  ASSERT_EQ(qmp.solve(20.0), ob::PlannerStatus::EXACT_SOLUTION) << qmp.failureReason();
+  auto path = qmp.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
+  expectValidPath(*path, si, mazeValid);
+}
+
+TEST_F(QMPTest, TheSameSeedGivesTheSamePath) {
+  std::vector<std::vector<double>> runs[2];
+  for (auto& run : runs) {
+    auto levels = hypercube(5);
+    QMP planner(levels);
+    planner.setSeed(42);
+    planner.setProblemDefinition(problem(levels.back(), ones(5, 0.0), ones(5, 1.0)));
+    planner.setup();
+    ASSERT_EQ(planner.solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
+    auto path = planner.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
+    for (std::size_t i = 0; i < path->getStateCount(); ++i) {
+      std::vector<double> v;
+      levels.back()->getStateSpace()->copyToReals(v, path->getState(i));
+      run.push_back(v);
+    }
+  }
+  EXPECT_EQ(runs[0], runs[1]);
+}
+
+TEST_F(QMPTest, AnUnsolvableProblemTimesOut) {
+  // A full wall at x = 0.5: no gap.
+  auto si = realLevel(2, [](const ob::State* s) { return std::abs(coord(s, 0) - 0.5) > 0.02; });
+  QMP planner({si});
+  planner.setProblemDefinition(problem(si, {0.1, 0.5}, {0.9, 0.5}));
+  planner.setup();
+  EXPECT_EQ(planner.solve(0.2), ob::PlannerStatus::TIMEOUT);
+  EXPECT_NE(planner.failureReason().find("timeout"), std::string::npos);
+}
+
+TEST_F(QMPTest, AnInvalidStartOrGoalIsReportedAsSuch) {
+  auto levels = hypercube(4);
+  {
+    QMP planner(levels);
+    planner.setProblemDefinition(problem(levels.back(), ones(4, 0.5), ones(4, 1.0)));
+    planner.setup();
+    EXPECT_EQ(planner.solve(1.0), ob::PlannerStatus::INVALID_START);
+    EXPECT_NE(planner.failureReason().find("start"), std::string::npos);
+  }
+  {
+    QMP planner(levels);
+    planner.setProblemDefinition(problem(levels.back(), ones(4, 0.0), ones(4, 0.5)));
+    planner.setup();
+    EXPECT_EQ(planner.solve(1.0), ob::PlannerStatus::INVALID_GOAL);
+  }
+}
+
+TEST_F(QMPTest, EveryRoadmapEdgeOfTheFullRobotIsValidAndVerticesAreTaggedByLevel) {
+  auto levels = hypercube(4);
+  QMP planner(levels);
+  planner.setSeed(3);
+  planner.settings().liftPath = false;  // make the roadmaps grow by sampling
+  planner.setProblemDefinition(problem(levels.back(), ones(4, 0.0), ones(4, 1.0)));
+  planner.setup();
+  ASSERT_EQ(planner.solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
+  ob::PlannerData data(levels.back());
+  planner.getPlannerData(data);
+  std::set<int> tags;
+  std::size_t checked = 0;
+  for (unsigned i = 0; i < data.numVertices(); ++i) {
+    tags.insert(data.getVertex(i).getTag());
+    if (data.getVertex(i).getTag() != 3) continue;
+    std::vector<unsigned> out;
+    data.getEdges(i, out);
+    for (unsigned j : out) {
+      if (data.getVertex(j).getTag() != 3) continue;
+      EXPECT_TRUE(
+          levels.back()->checkMotion(data.getVertex(i).getState(), data.getVertex(j).getState()));
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 0u);
+  EXPECT_EQ(tags, (std::set<int>{1, 2, 3}));
+  const auto stats = planner.levelStats();
+  ASSERT_EQ(stats.size(), 3u);
+  EXPECT_TRUE(stats.back().solved);
+  EXPECT_GT(stats.back().edges, 0u);
+  std::size_t top = 0;
+  for (unsigned i = 0; i < data.numVertices(); ++i) top += data.getVertex(i).getTag() == 3;
+  EXPECT_EQ(top, stats.back().vertices);
+}
+
+TEST(QMP, LevelsThatAreNotQuotientsAreRejectedNamingBothSpaces) {
+  auto a = realLevel(3, [](const ob::State*) { return true; });
+  auto b = realLevel(2, [](const ob::State*) { return true; });
+  try {
+    QMP planner({a, b});
+    FAIL() << "expected InputError";
+  } catch (const qmp::InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("R3"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("R2"), std::string::npos) << msg;
+  }
+}
+
+TEST(QMP, UnknownParameterValuesAreErrors) {
+  auto levels = hypercube(3);
+  QMP planner(levels);
+  EXPECT_THROW(planner.params().setParam("metric", "geodesic"), qmp::InputError);
+  EXPECT_TRUE(planner.params().setParam("nearest_neighbors", "7"));
+  EXPECT_EQ(planner.settings().nearestNeighbors, 7u);
+  EXPECT_TRUE(planner.params().setParam("lift_path", "0"));
+  EXPECT_FALSE(planner.settings().liftPath);
+}
