@@ -41,8 +41,11 @@ struct Joint {
   Eigen::Isometry3d origin{Eigen::Isometry3d::Identity()};  ///< parent link -> joint frame
   Eigen::Vector3d axis{Eigen::Vector3d::UnitX()};
   double lower{0.0}, upper{0.0};  ///< continuous joints: [-pi, pi]
-  int dof{-1};        ///< index into q, -1 for fixed and mimic joints
-  int mimicOf{-1};    ///< master joint index, -1 if not a mimic joint
+  int dof{-1};                    ///< index into q, -1 for fixed and mimic joints
+  /// Master joint index, -1 if not a mimic joint. Chains of mimics are
+  /// collapsed when loading, so the master is always a dof joint and
+  /// multiplier/offset map the master's value to this joint's value.
+  int mimicOf{-1};
   double multiplier{1.0}, offset{0.0};
 };
 
@@ -55,6 +58,8 @@ struct Model {
   std::vector<Joint> joints;
   std::vector<int> dofJoints;  ///< joint index of each dof, in q order
   BaseType base{BaseType::Fixed};
+  /// Problems that do not stop planning, e.g. a visual mesh that is missing.
+  std::vector<std::string> warnings;
 
   std::size_t dofCount() const { return dofJoints.size(); }
   /// -1 if there is no such link/joint.
