@@ -6,7 +6,10 @@
 /// hands the planners nothing but OMPL objects.
 #pragma once
 
+#include <cstdint>
 #include <functional>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +23,8 @@ namespace qmp::problem {
 struct Level {
   std::string name;
   ompl::base::SpaceInformationPtr si;
+  std::string description;  ///< the nested robot, e.g. "sphere r=0.12 m at link 'body'"
+  double resolution{0.0};   ///< motion-check resolution (metres of displacement)
 };
 
 /// The result of certifying a path.
@@ -28,6 +33,7 @@ struct Certificate {
   double resolution{0.0};  ///< metres of largest robot-point displacement
   std::size_t checks{0};
   std::string reason;  ///< empty when valid: which segment failed and why
+  int segment{-1};     ///< index of the first failing segment, -1 if none
 };
 
 struct Problem {
@@ -43,6 +49,15 @@ struct Problem {
   double delta{1.2};     ///< clearance inflation of the sphere/disk level, if any
   /// Re-checks a path of the full robot at a fine resolution (metres).
   std::function<Certificate(const ompl::geometric::PathGeometric&)> certify;
+  /// What a user should know: chosen levels, the nesting check, defaults.
+  std::vector<std::string> notices;
+  /// The problem file this came from (empty for a built-in problem).
+  std::string sourcePath;
+  /// Planner settings from the problem file (name empty if none given).
+  std::string plannerName;
+  double timeLimit{0.0};  ///< 0: not given
+  std::optional<std::uint64_t> seed;
+  std::map<std::string, std::string> plannerParameters;
 
   const ompl::base::SpaceInformationPtr& full() const { return levels.back().si; }
   std::vector<ompl::base::SpaceInformationPtr> levelSpaces() const;

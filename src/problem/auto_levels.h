@@ -1,0 +1,39 @@
+// Automatic levels (the paper's first piece of future work) and the
+// nesting check. Private to problem/.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "level_robot.h"
+#include "qmp/collision/robot_geometry.h"
+#include "qmp/problem/problem.h"
+#include "qmp/problem/spec.h"
+
+namespace qmp::problem::detail {
+
+/// The levels qmp chooses for a robot, coarse to fine (the last is Full):
+/// - a floating (planar) rigid body: a sphere (disk) inscribed at its
+///   origin, then the body;
+/// - a floating articulated robot: the sphere, the root link alone, then
+///   the full robot;
+/// - a fixed-base chain of n joints: its first n-2 joints, then all;
+/// - a fixed-base tree with two or more arms: the first arm's prefix, that
+///   arm, plus the second arm's prefix, plus the second arm, then all.
+/// The choice is appended to `notices`.
+std::vector<LevelSpec> automaticLevels(const robot::Model& model,
+                                       const collision::RobotGeometry& geometry,
+                                       std::vector<std::string>& notices);
+
+/// The radius of the largest sphere centred at the root link's origin that
+/// lies inside one of the shapes of the root link's rigid body; 0 if the
+/// origin is in none.
+double inscribedRadius(const robot::Model& model, const collision::RobotGeometry& geometry);
+
+/// The nesting condition V_k(p) within V_{k+1}(p o q), sampled: random
+/// configurations of each level, points on the nested robot's geometry,
+/// each tested inside the next level's geometry. A violation is a notice
+/// naming the worst link and how far it sticks out.
+void checkNesting(Problem& problem, const std::vector<LevelRobot>& robots, unsigned samples);
+
+}  // namespace qmp::problem::detail

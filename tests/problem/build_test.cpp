@@ -1,0 +1,157 @@
+// From problem files to wired problems: levels, start and goal, errors.
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include <gtest/gtest.h>
+
+#include "qmp/error.h"
+#include "qmp/problem/build.h"
+#include "qmp/spaces/quotient_space.h"
+
+namespace fs = std::filesystem;
+using qmp::InputError;
+using qmp::problem::loadProblemFile;
+
+namespace {
+
+const std::string kExample = std::string(QMP_SOURCE_DIR) + "/examples/double_l.yaml";
+const std::string kShared = QMP_SHARED_DIR;
+
+/// Writes a variant of a problem file next to the original (so that its
+/// relative paths still resolve) and removes it at the end of the scope.
+class Variant {
+ public:
+  Variant(const std::string& original, const std::string& from, const std::string& to,
+          const std::string& suffix = "variant") {
+    std::ifstream in(original);
+    std::string text((std::istreambuf_iterator<char>(in)), {});
+    const auto at = text.find(from);
+    if (at == std::string::npos) throw std::runtime_error("no '" + from + "' in " + original);
+    text.replace(at, from.size(), to);
+    path_ = fs::path(original).parent_path() /
+            (fs::path(original).stem().string() + "." + suffix + ".yaml");
+    std::ofstream(path_) << text;
+  }
+  ~Variant() { fs::remove(path_); }
+  std::string path() const { return path_.string(); }
+
+ private:
+  fs::path path_;
+};
+
+std::string errorOf(const std::string& path) {
+  try {
+    loadProblemFile(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+bool hasShared() { return fs::exists(kShared + "/assets/panda/panda.urdf"); }
+
+std::string spaceOf(const qmp::problem::Problem& p, std::size_t k) {
+  return qmp::spaces::describeSpace(*p.levels[k].si->getStateSpace());
+}
+
+}  // namespace
+
+TEST(BuildProblem, TheDefaultExampleGetsAnInscribedSphereLevelThenSE3) {
+  const auto p = loadProblemFile(kExample);
+  ASSERT_EQ(p.levels.size(), 2u);
+  EXPECT_EQ(spaceOf(p, 0), "R3");
+  EXPECT_EQ(spaceOf(p, 1), "SE3");
+  EXPECT_NE(p.levels[0].description.find("r=0.12"), std::string::npos) << p.levels[0].description;
+  EXPECT_TRUE(p.full()->isValid(p.startState().get()));
+  EXPECT_TRUE(p.full()->isValid(p.goalState().get()));
+  ASSERT_EQ(p.coordinateNames.size(), 7u);
+  EXPECT_DOUBLE_EQ(p.epsilon, 0.01);
+  // The walls are 0.2 m thick, and so is the robot's thinnest part.
+  EXPECT_NEAR(p.levels[1].resolution, 0.2, 1e-9);
+}
+
+TEST(BuildProblem, TheDoubleLThroughTheWallOffTheHoleIsInvalid) {
+  const auto p = loadProblemFile(kExample);
+  auto s = p.startState();
+  s = std::vector<double>{-0.1, -3.0, 0.0, 0, 0, 0, 1};
+  EXPECT_FALSE(p.full()->isValid(s.get()));
+  s = std::vector<double>{-0.75, 0.0, 0.0, 0, 0, 0, 1};  // box C stuck in the hole's edge
+  EXPECT_FALSE(p.full()->isValid(s.get()));
+}
+
+TEST(BuildProblem, AStartInCollisionNamesTheLinkAndTheObstacle) {
+  Variant v(kExample, "xyz: [3, 0, 0]", "xyz: [-0.1, -3, 0]");
+  const std::string e = errorOf(v.path());
+  EXPECT_NE(e.find("start"), std::string::npos) << e;
+  EXPECT_NE(e.find("body"), std::string::npos) << e;
+  EXPECT_NE(e.find("wall-left-of-hole"), std::string::npos) << e;
+  EXPECT_NE(e.find("double_l.variant.yaml"), std::string::npos) << e;
+}
+
+TEST(BuildProblem, AGoalOutOfBoundsIsAnError) {
+  Variant v(kExample, "xyz: [-3, -1, 0.45]", "xyz: [-3, -1, 9]");
+  const std::string e = errorOf(v.path());
+  EXPECT_NE(e.find("goal"), std::string::npos) << e;
+  EXPECT_NE(e.find("bounds"), std::string::npos) << e;
+}
+
+TEST(BuildProblem, AMissingProblemFileIsAnError) {
+  const std::string e = errorOf("/nonexistent/problem.yaml");
+  EXPECT_NE(e.find("/nonexistent/problem.yaml"), std::string::npos) << e;
+  EXPECT_NE(errorOf(kExample + ".txt").find("not found"), std::string::npos);
+}
+
+TEST(BuildProblem, APandaLoadsWithItsSrdfAndGetsChainLevels) {
+  if (!hasShared()) GTEST_SKIP() << "no ../shared/assets";
+  const fs::path dir = fs::temp_directory_path() / "qmp_build_test_panda";
+  fs::create_directories(dir);
+  const std::string path = (dir / "panda.yaml").string();
+  std::ofstream(path)
+      << "robot:\n  urdf: " << kShared << "/assets/panda/panda.urdf\n  srdf: " << kShared
+      << "/assets/panda/panda.srdf\n"
+      << "world:\n  - box: [0.2, 0.2, 0.2]\n    pose: {xyz: [0, -0.7, 0.3]}\n"
+      << "    name: block\n"
+      << "start:\n  joints: {panda_joint4: -1.5, panda_joint6: 1.5}\n"
+      << "goal:\n  joints: {panda_joint1: 1.0, panda_joint4: -1.5, panda_joint6: 1.5}\n";
+  const auto p = loadProblemFile(path);
+  ASSERT_EQ(p.levels.size(), 2u);
+  EXPECT_EQ(spaceOf(p, 0), "R6");
+  EXPECT_EQ(spaceOf(p, 1), "R8");
+  EXPECT_DOUBLE_EQ(p.epsilon, 0.1);
+  EXPECT_TRUE(p.full()->isValid(p.startState().get()));
+  fs::remove_all(dir);
+}
+
+TEST(BuildProblem, LevelsThatDoNotNestAreRejectedNamingTheJoint) {
+  if (!hasShared()) GTEST_SKIP() << "no ../shared/assets";
+  const fs::path dir = fs::temp_directory_path() / "qmp_build_test_nest";
+  fs::create_directories(dir);
+  const std::string path = (dir / "panda.yaml").string();
+  std::ofstream(path)
+      << "robot:\n  urdf: " << kShared << "/assets/panda/panda.urdf\n"
+      << "levels:\n  - joints: [panda_joint2]\n  - joints: [panda_joint1]\n"
+      << "  - full\n"
+      << "start:\n  joints: {panda_joint4: -1.5}\ngoal:\n  joints: {panda_joint4: -1.5}\n";
+  const std::string e = errorOf(path);
+  EXPECT_NE(e.find("do not nest"), std::string::npos) << e;
+  EXPECT_NE(e.find("panda_joint2"), std::string::npos) << e;
+  fs::remove_all(dir);
+}
+
+TEST(BuildProblem, BaxterGetsTheTwoArmTreeLevels) {
+  if (!hasShared()) GTEST_SKIP() << "no ../shared/assets";
+  const fs::path dir = fs::temp_directory_path() / "qmp_build_test_baxter";
+  fs::create_directories(dir);
+  const std::string path = (dir / "baxter.yaml").string();
+  std::ofstream(path) << "robot:\n  urdf: " << kShared
+                      << "/assets/baxter/baxter.urdf\n  srdf: " << kShared
+                      << "/assets/baxter/baxter.srdf\n"
+                      << "start: {}\ngoal: {}\n";
+  const auto p = loadProblemFile(path);
+  std::vector<std::string> spaces;
+  for (std::size_t k = 0; k < p.levels.size(); ++k) spaces.push_back(spaceOf(p, k));
+  EXPECT_EQ(spaces, (std::vector<std::string>{"R5", "R7", "R12", "R14", "R15"}));
+  fs::remove_all(dir);
+}
