@@ -451,6 +451,27 @@ Problem buildProblem(const ProblemSpec& spec, const BuildOptions& options) {
   detail::wireLevel(fine, robots.back(), certRes);
   problem.certify = makeCertifier(fine);
 
+  auto scene = std::make_shared<Scene>();
+  scene->model = model;
+  scene->world = world;
+  scene->linkPoses = [model, layout = robots.back().layout, space = fullSi->getStateSpace()](
+                         const std::vector<double>& reals, std::vector<Eigen::Isometry3d>& poses) {
+    ob::ScopedState<> s(space);
+    s = reals;
+    Eigen::Isometry3d base;
+    std::vector<double> q(std::max<std::size_t>(1, layout.modelDofs));
+    detail::toConfiguration(layout, s.get(), base, q.data());
+    robot::Data data(*model);
+    robot::forwardKinematics(*model, data, base, q.data());
+    poses = data.linkPose;
+  };
+  for (std::size_t k = 0; k < levels.size(); ++k) {
+    const std::size_t count = dofsPerLevel[k].size();
+    scene->levelLink.push_back(
+        count == 0 ? 0 : model->joints[model->dofJoints[order[count - 1]]].childLink);
+  }
+  problem.scene = scene;
+
   if (options.nestingSamples > 0) {
     detail::checkNesting(problem, robots, options.nestingSamples);
   }

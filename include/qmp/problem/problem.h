@@ -9,13 +9,22 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
+
+namespace qmp::robot {
+struct Model;
+}
+namespace qmp::collision {
+class World;
+}
 
 namespace qmp::problem {
 
@@ -34,6 +43,20 @@ struct Certificate {
   std::size_t checks{0};
   std::string reason;  ///< empty when valid: which segment failed and why
   int segment{-1};     ///< index of the first failing segment, -1 if none
+};
+
+/// What a viewer needs to draw a problem built from a file: the robot, the
+/// world, and forward kinematics from the full robot's coordinates.
+struct Scene {
+  std::shared_ptr<const robot::Model> model;
+  std::shared_ptr<const collision::World> world;
+  /// World pose of every link of `model` for a full-robot state given as
+  /// reals (the order of Problem::start).
+  std::function<void(const std::vector<double>& reals, std::vector<Eigen::Isometry3d>& poses)>
+      linkPoses;
+  /// For each level, the link whose position draws its roadmap (the root
+  /// link for sphere and base levels, the last link a level moves otherwise).
+  std::vector<int> levelLink;
 };
 
 struct Problem {
@@ -58,6 +81,8 @@ struct Problem {
   double timeLimit{0.0};  ///< 0: not given
   std::optional<std::uint64_t> seed;
   std::map<std::string, std::string> plannerParameters;
+  /// Set for problems built from files; null for the analytic built-ins.
+  std::shared_ptr<const Scene> scene;
 
   const ompl::base::SpaceInformationPtr& full() const { return levels.back().si; }
   std::vector<ompl::base::SpaceInformationPtr> levelSpaces() const;

@@ -1,0 +1,36 @@
+// The default example end to end: QMP on automatic levels, the path
+// certified at 2 mm.
+#include <gtest/gtest.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+
+#include "qmp/planners/qmp.h"
+#include "qmp/problem/build.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+TEST(DoubleL, QmpSolvesTheDefaultExampleWithAFixedSeedAndTheCertificateHolds) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+  const auto problem =
+      qmp::problem::loadProblemFile(std::string(QMP_SOURCE_DIR) + "/examples/double_l.yaml");
+  qmp::planners::QMP planner(problem.levelSpaces());
+  planner.setSeed(1);
+  planner.settings().epsilon = problem.epsilon;
+  planner.setPathCertifier([&](const og::PathGeometric& path) { return problem.certify(path).segment; });
+  auto pdef = std::make_shared<ob::ProblemDefinition>(problem.full());
+  pdef->setStartAndGoalStates(problem.startState(), problem.goalState());
+  planner.setProblemDefinition(pdef);
+  planner.setup();
+  const auto status = planner.solve(60.0);
+  ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << planner.failureReason();
+  const auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
+  const auto certificate = problem.certify(*path);
+  EXPECT_TRUE(certificate.valid) << certificate.reason;
+  EXPECT_NEAR(certificate.resolution, 0.002, 1e-12);
+  for (const auto& s : planner.levelStats()) {
+    std::cout << "level: " << s.vertices << " vertices, " << s.edges << " edges, " << s.samples
+              << " samples\n";
+  }
+}
