@@ -148,12 +148,13 @@ TEST_F(QMPTest, SolvesHypercube10InFiveOfFiveSeedsWithValidPaths) {
   }
 }
 
-TEST_F(QMPTest, SolvesHypercube6WithoutPathLiftingAndWithPlainMetricAndStraightConnect) {
+TEST_F(QMPTest, SolvesHypercube6WithoutPathLiftingWithTheGraphOrPlainMetricAndConnect) {
   for (int variant = 0; variant < 3; ++variant) {
     auto levels = hypercube(6);
     QMP planner(levels);
     planner.setSeed(11);
     planner.settings().liftPath = false;
+    planner.params().setParam("connect", "graph");  // the paper's connect
     if (variant >= 1) planner.params().setParam("metric", "plain");
     if (variant >= 2) planner.params().setParam("connect", "straight");
     certifyWith(planner, levels.back(), [](const ob::State* s) { return hypercubeValid(s, 6); });

@@ -24,7 +24,7 @@ const std::string kShared = QMP_SHARED_DIR;
 class Variant {
  public:
   Variant(const std::string& original, const std::string& from, const std::string& to,
-          const std::string& suffix = "variant") {
+          const std::string& suffix) {
     std::ifstream in(original);
     std::string text((std::istreambuf_iterator<char>(in)), {});
     const auto at = text.find(from);
@@ -82,16 +82,16 @@ TEST(BuildProblem, TheDoubleLThroughTheWallOffTheHoleIsInvalid) {
 }
 
 TEST(BuildProblem, AStartInCollisionNamesTheLinkAndTheObstacle) {
-  Variant v(kExample, "xyz: [3, 0, 0]", "xyz: [-0.1, -3, 0]");
+  Variant v(kExample, "xyz: [3, 0, 0]", "xyz: [-0.1, -3, 0]", "start-in-wall");
   const std::string e = errorOf(v.path());
   EXPECT_NE(e.find("start"), std::string::npos) << e;
   EXPECT_NE(e.find("body"), std::string::npos) << e;
   EXPECT_NE(e.find("wall-left-of-hole"), std::string::npos) << e;
-  EXPECT_NE(e.find("double_l.variant.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("double_l.start-in-wall.yaml"), std::string::npos) << e;
 }
 
 TEST(BuildProblem, AGoalOutOfBoundsIsAnError) {
-  Variant v(kExample, "xyz: [-3, -1, 0.45]", "xyz: [-3, -1, 9]");
+  Variant v(kExample, "xyz: [-3, -1, 0.45]", "xyz: [-3, -1, 9]", "goal-out-of-bounds");
   const std::string e = errorOf(v.path());
   EXPECT_NE(e.find("goal"), std::string::npos) << e;
   EXPECT_NE(e.find("bounds"), std::string::npos) << e;

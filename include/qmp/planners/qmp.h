@@ -15,8 +15,9 @@
 /// SampleGraph(G_{k-1}) o Sample(C_k) (Algorithm 5).
 ///
 /// Options beyond the paper, each a parameter so both can be measured:
-/// the plain metric and straight-line connect instead of the graph metric
-/// and graph connect, and lifting the lower solution path (on by default).
+/// the plain metric instead of the graph metric, straight-line connect
+/// (the default) instead of the paper's graph connect, and lifting the
+/// lower solution path (on by default).
 #pragma once
 
 #include <functional>
@@ -36,7 +37,12 @@ enum class ConnectStrategy { Graph, Straight };
 struct QMPSettings {
   unsigned nearestNeighbors{10};  ///< R
   Metric metric{Metric::Graph};
-  ConnectStrategy connect{ConnectStrategy::Graph};
+  /// The paper connects along the lower graph (Graph). Straight is the
+  /// default because it measured faster on the double L-shape (7 of 8 runs
+  /// solved, median 1.7 s, against 3 of 8 within 20 s; benchmarks/README.md):
+  /// every crossed lower vertex adds a vertex to G_k, which inflates |G_k|,
+  /// its density and the motion checks per sample.
+  ConnectStrategy connect{ConnectStrategy::Straight};
   /// Heuristic (a): probability of sampling the lower shortest path.
   double pathBias{0.8};
   /// p = pathBias / (1 + n / pathBiasDecay), n = samples taken from the path.
