@@ -1,0 +1,46 @@
+/// @file
+/// @brief The `qmp plan` and `qmp bench` subcommands, after argument parsing.
+///
+/// Each returns the process exit code: 0 solved (plan: and certified),
+/// 1 not solved, and throws InputError for bad input (main makes it 2).
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace qmp::cli {
+
+/// Planner, time limit, seed and parameters not given on the command line
+/// come from the problem (a problem file's planner section), if it has them.
+struct PlanArgs {
+  std::string problem;
+  std::optional<std::string> planner;  ///< default: the problem's, else qmp
+  std::optional<double> timeLimit;     ///< default: the problem's, else 10 s
+  std::optional<unsigned> seed;
+  std::string output{"path.json"};
+  bool quiet{false};
+  std::vector<std::string> params;  ///< "KEY=VALUE"
+};
+
+struct BenchArgs {
+  std::string problem;
+  std::vector<std::string> planners{"qmp", "prm", "rrtconnect"};
+  unsigned runs{10};
+  double timeLimit{10.0};
+  std::optional<unsigned> seed;
+  std::string log{"bench.log"};
+  std::string json{"bench.json"};
+  bool quiet{false};
+  bool simplify{false};
+  std::vector<std::string> params;  ///< "KEY=VALUE", for qmp
+};
+
+/// @throws InputError for a malformed "KEY=VALUE" or a key given twice.
+std::map<std::string, std::string> parseParams(const std::vector<std::string>& params);
+
+int runPlan(const PlanArgs& args);
+int runBench(const BenchArgs& args);
+
+}  // namespace qmp::cli

@@ -1,0 +1,155 @@
+// qmp: plan or benchmark a problem from the command line.
+//
+//   qmp plan PROBLEM [--planner P] [--time-limit S] [--seed N] [--output FILE]
+//                    [--quiet] [--param KEY=VALUE ...]
+//   qmp bench PROBLEM [--planners P1,P2,...] [--runs N] [--time-limit S] [--seed N]
+//                     [--log FILE.log] [--json FILE.json] [--simplify] [--quiet]
+//                     [--param KEY=VALUE ...]
+//
+// Exit codes: 0 solved and certified (bench: finished), 1 not solved,
+// 2 bad arguments or bad input, 3 an internal error.
+#include <cmath>
+#include <exception>
+#include <iostream>
+#include <limits>
+#include <string>
+
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+#include "qmp/error.h"
+#include "qmp/problem/planner_factory.h"
+
+namespace {
+
+constexpr int kBadInput = 2;
+constexpr int kInternalError = 3;
+
+std::string plannerList() {
+  std::string list;
+  for (const std::string& name : qmp::problem::plannerNames())
+    list += (list.empty() ? "" : ", ") + name;
+  return list;
+}
+
+/// Plain-worded checks: CLI11's PositiveNumber prints the range of a double.
+const CLI::Validator kPositiveInteger(
+    [](std::string& value) -> std::string {
+      constexpr unsigned long long kMax = std::numeric_limits<unsigned>::max();
+      const bool digits = !value.empty() && value.size() <= 10 &&
+                          value.find_first_not_of("0123456789") == std::string::npos;
+      if (digits) {
+        const unsigned long long n = std::stoull(value);
+        if (n >= 1 && n <= kMax) return {};
+      }
+      return "must be an integer from 1 to " + std::to_string(kMax) + ", got '" + value + "'";
+    },
+    "POSITIVE INTEGER");
+
+const CLI::Validator kPositiveSeconds(
+    [](std::string& value) -> std::string {
+      try {
+        std::size_t used = 0;
+        const double seconds = std::stod(value, &used);
+        if (used == value.size() && seconds > 0.0 && std::isfinite(seconds)) return {};
+      } catch (const std::exception&) {
+      }
+      return "must be a positive number of seconds, got '" + value + "'";
+    },
+    "SECONDS");
+
+CLI::Option* addSeed(CLI::App& cmd, unsigned& seed) {
+  return cmd
+      .add_option("--seed", seed,
+                  "Seed of OMPL's random numbers, for reproducible runs (default: random)")
+      ->check(kPositiveInteger);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"qmp: the Quotient-space roadMap Planner (Orthey, Escande, Yoshida, IROS 2018)"};
+  app.require_subcommand(1);
+  bool verbose = false;
+  app.add_flag("-v,--verbose", verbose, "Show OMPL's informational messages");
+
+  const std::string problemHelp =
+      "A builtin problem: builtin:hypercube-N (3 <= N <= 100), builtin:planar-arm, "
+      "builtin:nonsimple, builtin:spurious, builtin:double-l";
+
+  qmp::cli::PlanArgs plan;
+  unsigned planSeed = 0;
+  CLI::App* planCmd = app.add_subcommand("plan", "Plan one path and write it as JSON");
+  planCmd->add_option("PROBLEM", plan.problem, problemHelp)->required();
+  std::string planPlanner;
+  double planTimeLimit = 0.0;
+  CLI::Option* planPlannerOpt =
+      planCmd->add_option("--planner", planPlanner,
+                          "One of: " + plannerList() + " (default: the problem file's, else qmp)");
+  CLI::Option* planTimeOpt =
+      planCmd
+          ->add_option("--time-limit", planTimeLimit,
+                       "Planning time limit, seconds (default: the problem file's, else 10)")
+          ->check(kPositiveSeconds);
+  CLI::Option* planSeedOpt = addSeed(*planCmd, planSeed);
+  planCmd->add_option("--output", plan.output, "Where to write the path as JSON")
+      ->capture_default_str();
+  planCmd->add_flag("--quiet", plan.quiet, "No progress on stderr");
+  planCmd->add_option("--param", plan.params,
+                      "Planner parameter KEY=VALUE (OMPL ParamSet), repeatable");
+
+  qmp::cli::BenchArgs bench;
+  unsigned benchSeed = 0;
+  CLI::App* benchCmd =
+      app.add_subcommand("bench", "Run planners repeatedly and compare (OMPL benchmark log)");
+  benchCmd->add_option("PROBLEM", bench.problem, problemHelp)->required();
+  benchCmd->add_option("--planners", bench.planners, "Comma-separated, of: " + plannerList())
+      ->delimiter(',')
+      ->capture_default_str();
+  benchCmd->add_option("--runs", bench.runs, "Runs per planner")
+      ->check(kPositiveInteger)
+      ->capture_default_str();
+  benchCmd->add_option("--time-limit", bench.timeLimit, "Time limit per run, seconds")
+      ->check(kPositiveSeconds)
+      ->capture_default_str();
+  CLI::Option* benchSeedOpt = addSeed(*benchCmd, benchSeed);
+  benchCmd->add_option("--log", bench.log, "OMPL benchmark log ('' to skip)")
+      ->capture_default_str();
+  benchCmd->add_option("--json", bench.json, "JSON summary ('' to skip)")->capture_default_str();
+  benchCmd->add_flag("--simplify", bench.simplify, "Simplify solved paths before measuring");
+  benchCmd->add_flag("--quiet", bench.quiet, "No progress on stderr");
+  benchCmd->add_option("--param", bench.params, "QMP parameter KEY=VALUE, repeatable");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::cerr << "qmp: error: " << e.what() << " (run 'qmp --help')" << std::endl;
+    return kBadInput;
+  }
+
+  ompl::msg::setLogLevel(verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
+  // Before the problem is built: RNGs created earlier would not follow it.
+  if (planPlannerOpt->count() > 0) plan.planner = planPlanner;
+  if (planTimeOpt->count() > 0) plan.timeLimit = planTimeLimit;
+  if (planCmd->parsed() && planSeedOpt->count() > 0) {
+    plan.seed = planSeed;
+    ompl::RNG::setSeed(planSeed);
+  }
+  if (benchCmd->parsed() && benchSeedOpt->count() > 0) {
+    bench.seed = benchSeed;
+    ompl::RNG::setSeed(benchSeed);
+  }
+
+  try {
+    return planCmd->parsed() ? qmp::cli::runPlan(plan) : qmp::cli::runBench(bench);
+  } catch (const qmp::InputError& e) {
+    std::cerr << "qmp: error: " << e.what() << std::endl;
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "qmp: internal error: " << e.what() << std::endl;
+    return kInternalError;
+  }
+}

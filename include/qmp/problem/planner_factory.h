@@ -1,0 +1,47 @@
+/// @file
+/// @brief Makes a planner by its command-line name for a wired Problem.
+///
+/// The one place where a planner is chosen by a string, so that the CLI and
+/// the benchmarks agree on the names. QMP and QRRT plan on the problem's
+/// levels M_1 ... M_K; every other planner plans on the full robot's
+/// SpaceInformation (problem.full()), the same object as QMP's last level,
+/// so all planners share one validity checker and one motion validator.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <ompl/base/Planner.h>
+
+#include "qmp/problem/problem.h"
+
+namespace qmp::problem {
+
+struct PlannerOptions {
+  /// Reseeds planners that own their RNG (QMP). The other planners draw
+  /// from ompl::RNG, which the caller seeds before building the problem.
+  std::optional<std::uint_fast32_t> seed;
+  /// Parameter overrides, set through the planner's ompl::base::ParamSet
+  /// after the problem's defaults (QMP's epsilon = problem.epsilon).
+  std::map<std::string, std::string> params;
+};
+
+/// qmp, prm, lazyprm, rrtconnect, est, kpiece, qrrt.
+std::vector<std::string> plannerNames();
+
+/// @throws InputError for an unknown planner name, an unknown parameter or
+/// a value the parameter rejects (the message lists the known ones), or
+/// levels the planner cannot plan on (QRRT supports fewer quotients).
+ompl::base::PlannerPtr makePlanner(const std::string& name, const Problem& problem,
+                                   const PlannerOptions& options = {});
+
+/// Registers a default projection on `space` if it has none, so that
+/// projection-based planners (KPIECE1) run on compound spaces: the base
+/// position for SE2/SE3-led compounds, else the first (at most 3) coordinates.
+/// The space must be set up.
+void ensureDefaultProjection(const ompl::base::StateSpacePtr& space);
+
+}  // namespace qmp::problem

@@ -1,0 +1,162 @@
+#include "qmp/problem/planner_factory.h"
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include <gtest/gtest.h>
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/lsan_interface.h>
+#endif
+#include <ompl/base/spaces/SO2StateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+
+#include "qmp/error.h"
+#include "qmp/planners/qmp.h"
+#include "qmp/problem/builtin.h"
+
+namespace qp = qmp::problem;
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace {
+
+std::string messageOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const qmp::InputError& e) {
+    return e.what();
+  }
+  return "(no InputError)";
+}
+
+/// Solves `problem` with `planner` on the full level, as the CLI does.
+bool solves(const qp::Problem& problem, const ob::PlannerPtr& planner, double seconds) {
+  og::SimpleSetup setup(problem.full());
+  setup.setStartAndGoalStates(problem.startState(), problem.goalState());
+  setup.setPlanner(planner);
+  return setup.solve(seconds) == ob::PlannerStatus::EXACT_SOLUTION;
+}
+
+}  // namespace
+
+TEST(PlannerFactory, NamesTheSevenPlannersQmpFirst) {
+  const std::vector<std::string> expected{"qmp", "prm",    "lazyprm", "rrtconnect",
+                                          "est", "kpiece", "qrrt"};
+  EXPECT_EQ(qp::plannerNames(), expected);
+}
+
+TEST(PlannerFactory, MakesEveryOmplPlannerOnTheFullLevelsSpaceInformation) {
+  const qp::Problem problem = qp::makeBuiltin("builtin:hypercube-4");
+  for (const std::string name : {"prm", "lazyprm", "rrtconnect", "est", "kpiece", "qrrt"}) {
+    const ob::PlannerPtr planner = qp::makePlanner(name, problem);
+    ASSERT_TRUE(planner) << name;
+    EXPECT_EQ(planner->getSpaceInformation().get(), problem.full().get()) << name;
+  }
+}
+
+TEST(PlannerFactory, RejectsAnUnknownPlannerListingTheKnownOnes) {
+  const qp::Problem problem = qp::makeBuiltin("builtin:hypercube-4");
+  const std::string msg = messageOf([&] { qp::makePlanner("rrtstar", problem); });
+  EXPECT_NE(msg.find("'rrtstar'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("rrtconnect"), std::string::npos) << msg;
+}
+
+TEST(PlannerFactory, AppliesAParameterOverrideThroughTheParamSet) {
+  const qp::Problem problem = qp::makeBuiltin("builtin:hypercube-4");
+  qp::PlannerOptions options;
+  options.params = {{"range", "0.125"}};
+  const ob::PlannerPtr planner = qp::makePlanner("rrtconnect", problem, options);
+  EXPECT_DOUBLE_EQ(planner->as<og::RRTConnect>()->getRange(), 0.125);
+}
+
+TEST(PlannerFactory, RejectsAnUnknownParameterListingTheKnownOnes) {
+  const qp::Problem problem = qp::makeBuiltin("builtin:hypercube-4");
+  qp::PlannerOptions options;
+  options.params = {{"rnage", "0.1"}};
+  const std::string msg = messageOf([&] { qp::makePlanner("rrtconnect", problem, options); });
+  EXPECT_NE(msg.find("'rnage'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("range"), std::string::npos) << msg;
+}
+
+TEST(PlannerFactory, RejectsAParameterValueThatDoesNotParse) {
+  const qp::Problem problem = qp::makeBuiltin("builtin:hypercube-4");
+  qp::PlannerOptions options;
+  options.params = {{"range", "far"}};
+  const std::string msg = messageOf([&] { qp::makePlanner("rrtconnect", problem, options); });
+  EXPECT_NE(msg.find("'far'"), std::string::npos) << msg;
+}
+
+TEST(PlannerFactory, RegistersAProjectionOnACompoundOfSO2Spaces) {
+  auto space = std::make_shared<ob::CompoundStateSpace>();
+  for (int i = 0; i < 4; ++i) space->addSubspace(std::make_shared<ob::SO2StateSpace>(), 1.0);
+  space->setup();
+  ASSERT_FALSE(space->hasDefaultProjection());
+  qp::ensureDefaultProjection(space);
+  ASSERT_TRUE(space->hasDefaultProjection());
+  EXPECT_EQ(space->getDefaultProjection()->getDimension(), 3u);
+}
+
+TEST(PlannerFactory, KpieceSolvesAFreeCompoundOfSO2Spaces) {
+  auto space = std::make_shared<ob::CompoundStateSpace>();
+  for (int i = 0; i < 3; ++i) space->addSubspace(std::make_shared<ob::SO2StateSpace>(), 1.0);
+  qp::Problem problem;
+  problem.name = "free SO2^3";
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker([](const ob::State*) { return true; });
+  si->setup();
+  qp::Level level;
+  level.name = "SO2^3";
+  level.si = si;
+  problem.levels.push_back(level);
+  problem.start = {0.0, 0.0, 0.0};
+  problem.goal = {2.0, -2.0, 3.0};
+  const ob::PlannerPtr planner = qp::makePlanner("kpiece", problem);
+  EXPECT_TRUE(solves(problem, planner, 5.0));
+}
+
+TEST(PlannerFactory, QrrtSolvesHypercube4OnTheLevels) {
+#if defined(__SANITIZE_ADDRESS__)
+  // OMPL 1.5's QRRTImpl::grow and QuotientSpaceGraph::init leak their
+  // configurations (ompl#1309); what the factory's subclass can plug it does.
+  const __lsan::ScopedDisabler ignoreOmplLeaks;
+#endif
+  const qp::Problem problem = qp::makeBuiltin("builtin:hypercube-4");
+  EXPECT_TRUE(solves(problem, qp::makePlanner("qrrt", problem), 20.0));
+}
+
+TEST(PlannerFactory, GivesQmpTheProblemsLevelsAndEpsilon) {
+  qp::Problem problem = qp::makeBuiltin("builtin:hypercube-4");
+  problem.epsilon = 0.02;
+  const ob::PlannerPtr planner = qp::makePlanner("qmp", problem);
+  const auto* qmp = planner->as<qmp::planners::QMP>();
+  EXPECT_EQ(qmp->levelCount(), problem.levels.size());
+  EXPECT_DOUBLE_EQ(qmp->settings().epsilon, 0.02);
+  EXPECT_EQ(planner->getSpaceInformation().get(), problem.full().get());
+}
+
+TEST(PlannerFactory, LetsAQmpParameterOverrideTheProblemsEpsilon) {
+  const qp::Problem problem = qp::makeBuiltin("builtin:hypercube-4");
+  qp::PlannerOptions options;
+  options.params = {{"epsilon", "0.25"}, {"nearest_neighbors", "7"}};
+  const ob::PlannerPtr planner = qp::makePlanner("qmp", problem, options);
+  EXPECT_DOUBLE_EQ(planner->as<qmp::planners::QMP>()->settings().epsilon, 0.25);
+  EXPECT_EQ(planner->as<qmp::planners::QMP>()->settings().nearestNeighbors, 7u);
+}
+
+TEST(PlannerFactory, RejectsABadQmpParameterValueAsInputError) {
+  const qp::Problem problem = qp::makeBuiltin("builtin:hypercube-4");
+  qp::PlannerOptions options;
+  options.params = {{"metric", "manhattan"}};
+  const std::string msg = messageOf([&] { qp::makePlanner("qmp", problem, options); });
+  EXPECT_NE(msg.find("'metric'"), std::string::npos) << msg;
+}
+
+TEST(PlannerFactory, QmpSolvesHypercube6WithASeed) {
+  const qp::Problem problem = qp::makeBuiltin("builtin:hypercube-6");
+  qp::PlannerOptions options;
+  options.seed = 3;
+  EXPECT_TRUE(solves(problem, qp::makePlanner("qmp", problem, options), 20.0));
+}

@@ -1,0 +1,203 @@
+// Runs the built `qmp` binary as a user would, and checks exit codes,
+// messages and the files it writes.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "qmp/problem/builtin.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliRun {
+  int exitCode{-1};
+  std::string out, err;
+};
+
+std::string read(const fs::path& file) {
+  std::ifstream in(file);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("qmp_cli_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  /// Runs `qmp ARGS` in the test's directory, so default outputs land there.
+  CliRun qmp(const std::string& args) const {
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    const std::string command = "cd '" + dir_.string() + "' && '" + QMP_CLI_PATH + "' " + args +
+                                " > '" + out.string() + "' 2> '" + err.string() + "'";
+    const int status = std::system(command.c_str());
+    CliRun run;
+    run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    run.out = read(out);
+    run.err = read(err);
+    return run;
+  }
+
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  fs::path dir_;
+};
+
+/// One line on stderr: no stack trace, no OMPL noise after it.
+bool isOneLine(const std::string& s) { return !s.empty() && s.find('\n') == s.size() - 1; }
+
+}  // namespace
+
+TEST_F(Cli, AnUnknownOptionExitsWith2AndNamesIt) {
+  const CliRun r = qmp("plan builtin:hypercube-4 --bogus");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("--bogus"), std::string::npos) << r.err;
+  EXPECT_TRUE(isOneLine(r.err)) << r.err;
+}
+
+TEST_F(Cli, NoSubcommandExitsWith2) {
+  const CliRun r = qmp("");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("subcommand"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, HelpExitsWith0AndListsThePlanners) {
+  const CliRun r = qmp("plan --help");
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_NE(r.out.find("rrtconnect"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, AnUnknownPlannerExitsWith2AndNamesIt) {
+  const CliRun r = qmp("plan builtin:hypercube-4 --planner rrtstar --quiet");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("'rrtstar'"), std::string::npos) << r.err;
+  EXPECT_TRUE(isOneLine(r.err)) << r.err;
+}
+
+TEST_F(Cli, ANonNumericRunCountExitsWith2AndNamesTheOption) {
+  const CliRun r = qmp("bench builtin:hypercube-4 --runs abc");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("--runs"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("abc"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, ZeroRunsAndSeedZeroExitWith2) {
+  EXPECT_EQ(qmp("bench builtin:hypercube-4 --runs 0").exitCode, 2);
+  EXPECT_EQ(qmp("plan builtin:hypercube-4 --seed 0").exitCode, 2);
+}
+
+TEST_F(Cli, AnUnknownBuiltinExitsWith2AndNamesIt) {
+  const CliRun r = qmp("plan builtin:nosuch --quiet");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("builtin:nosuch"), std::string::npos) << r.err;
+  EXPECT_TRUE(isOneLine(r.err)) << r.err;
+}
+
+TEST_F(Cli, AProblemFileThatCannotBeReadExitsWith2AndNamesIt) {
+  const CliRun r = qmp("plan no/such/problem.yaml --quiet");
+  EXPECT_EQ(r.exitCode, 2);
+  EXPECT_NE(r.err.find("no/such/problem.yaml"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, AMalformedOrUnknownParamExitsWith2AndNamesIt) {
+  const CliRun noValue = qmp("plan builtin:hypercube-4 --planner rrtconnect --param range");
+  EXPECT_EQ(noValue.exitCode, 2);
+  EXPECT_NE(noValue.err.find("KEY=VALUE"), std::string::npos) << noValue.err;
+  const CliRun unknown = qmp("plan builtin:hypercube-4 --planner rrtconnect --param rnage=0.1");
+  EXPECT_EQ(unknown.exitCode, 2);
+  EXPECT_NE(unknown.err.find("'rnage'"), std::string::npos) << unknown.err;
+}
+
+TEST_F(Cli, PlanWithRrtConnectWritesACertifiedPathFromStartToGoal) {
+  const std::string output = path("out.json");
+  const CliRun r =
+      qmp("plan builtin:hypercube-6 --planner rrtconnect --seed 1 --time-limit 60 --quiet "
+          "--output '" +
+          output + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("rrtconnect: solved"), std::string::npos) << r.out;
+
+  const nlohmann::json json = nlohmann::json::parse(read(output));
+  EXPECT_EQ(json.at("status"), "solved");
+  EXPECT_EQ(json.at("planner"), "rrtconnect");
+  EXPECT_EQ(json.at("problem"), "builtin:hypercube-6");
+  EXPECT_TRUE(json.at("certified").get<bool>());
+  EXPECT_GT(json.at("length").get<double>(), 0.0);
+  ASSERT_EQ(json.at("coordinates").size(), 6u);
+  const auto& waypoints = json.at("waypoints");
+  ASSERT_GE(waypoints.size(), 2u);
+  for (const auto& w : waypoints) EXPECT_EQ(w.size(), 6u);
+  const qmp::problem::Problem problem = qmp::problem::makeBuiltin("builtin:hypercube-6");
+  EXPECT_EQ(waypoints.front().get<std::vector<double>>(), problem.start);
+  EXPECT_EQ(waypoints.back().get<std::vector<double>>(), problem.goal);
+  ASSERT_EQ(json.at("levels").size(), 1u);
+  EXPECT_GT(json.at("levels").at(0).at("vertices").get<int>(), 0);
+}
+
+TEST_F(Cli, PlanWithQmpReportsEveryLevelsGraph) {
+  const std::string output = path("out.json");
+  const CliRun r =
+      qmp("plan builtin:hypercube-6 --planner qmp --seed 1 --quiet --output '" + output + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("level vertices: R2="), std::string::npos) << r.out;
+  const nlohmann::json json = nlohmann::json::parse(read(output));
+  EXPECT_EQ(json.at("status"), "solved");
+  EXPECT_TRUE(json.at("certified").get<bool>());
+  const qmp::problem::Problem problem = qmp::problem::makeBuiltin("builtin:hypercube-6");
+  ASSERT_EQ(json.at("levels").size(), problem.levels.size());
+  for (std::size_t k = 0; k < problem.levels.size(); ++k) {
+    EXPECT_EQ(json.at("levels").at(k).at("name"), problem.levels[k].name);
+    EXPECT_GT(json.at("levels").at(k).at("vertices").get<int>(), 0);
+  }
+  EXPECT_EQ(json.at("waypoints").front().get<std::vector<double>>(), problem.start);
+  EXPECT_EQ(json.at("waypoints").back().get<std::vector<double>>(), problem.goal);
+}
+
+TEST_F(Cli, APlanThatRunsOutOfTimeExitsWith1AndSaysSo) {
+  const std::string output = path("out.json");
+  const CliRun r =
+      qmp("plan builtin:hypercube-20 --planner lazyprm --time-limit 0.000001 --seed 1 "
+          "--quiet --output '" +
+          output + "'");
+  EXPECT_EQ(r.exitCode, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("not solved: no path found within"), std::string::npos) << r.err;
+  const nlohmann::json json = nlohmann::json::parse(read(output));
+  EXPECT_EQ(json.at("status"), "timeout");
+  EXPECT_TRUE(json.at("waypoints").empty());
+  EXPECT_FALSE(json.at("certified").get<bool>());
+}
+
+TEST_F(Cli, PlanWritesPathJsonByDefault) {
+  const CliRun r = qmp("plan builtin:hypercube-4 --planner rrtconnect --seed 2 --quiet");
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_TRUE(fs::exists(dir_ / "path.json"));
+}
+
+TEST_F(Cli, BenchPrintsATableAndWritesTheLogAndJson) {
+  const CliRun r =
+      qmp("bench builtin:hypercube-4 --planners qmp,rrtconnect --runs 2 --time-limit 2 "
+          "--seed 1 --quiet --log run.log --json run.json");
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("rrtconnect"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("qmp"), std::string::npos) << r.out;
+  EXPECT_NE(read(dir_ / "run.log").find("\nExperiment builtin:hypercube-4\n"), std::string::npos);
+  const nlohmann::json json = nlohmann::json::parse(read(dir_ / "run.json"));
+  ASSERT_EQ(json.at("planners").size(), 2u);
+  EXPECT_EQ(json.at("planners").at(0).at("runs"), 2);
+  EXPECT_EQ(json.at("seed"), 1);
+}
