@@ -10,4 +10,5 @@ $SUDO apt-get install -y --no-install-recommends \
   libompl-dev ompl-demos libfcl-dev libeigen3-dev liburdfdom-dev libtinyxml2-dev \
   libassimp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev \
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev \
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev \
+  nodejs npm chromium

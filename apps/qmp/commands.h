@@ -22,6 +22,8 @@ struct PlanArgs {
   std::string output{"path.json"};
   bool quiet{false};
   std::vector<std::string> params;  ///< "KEY=VALUE"
+  bool roadmap{false};              ///< add each level's roadmap to the JSON
+  std::string view;                 ///< also write a viewer page here
 };
 
 struct BenchArgs {

@@ -19,6 +19,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
+#include "view.h"
 #include "qmp/error.h"
 #include "qmp/problem/planner_factory.h"
 
@@ -97,6 +98,8 @@ int main(int argc, char** argv) {
   planCmd->add_option("--output", plan.output, "Where to write the path as JSON")
       ->capture_default_str();
   planCmd->add_flag("--quiet", plan.quiet, "No progress on stderr");
+  planCmd->add_flag("--roadmap", plan.roadmap, "Add each level's roadmap to the JSON (for qmp view)");
+  planCmd->add_option("--view", plan.view, "Also write a self-contained HTML viewer here");
   planCmd->add_option("--param", plan.params,
                       "Planner parameter KEY=VALUE (OMPL ParamSet), repeatable");
 
@@ -122,6 +125,12 @@ int main(int argc, char** argv) {
   benchCmd->add_flag("--quiet", bench.quiet, "No progress on stderr");
   benchCmd->add_option("--param", bench.params, "QMP parameter KEY=VALUE, repeatable");
 
+  std::string viewResult, viewOut{"view.html"}, viewProblem;
+  CLI::App* viewCmd = app.add_subcommand("view", "Write a self-contained HTML viewer of a plan");
+  viewCmd->add_option("RESULT", viewResult, "The JSON written by 'qmp plan'")->required();
+  viewCmd->add_option("-o,--output", viewOut, "The HTML file to write")->capture_default_str();
+  viewCmd->add_option("--problem", viewProblem, "The problem file, if not the one RESULT names");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -144,6 +153,7 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (viewCmd->parsed()) return qmp::cli::runView(viewResult, viewOut, viewProblem);
     return planCmd->parsed() ? qmp::cli::runPlan(plan) : qmp::cli::runBench(bench);
   } catch (const qmp::InputError& e) {
     std::cerr << "qmp: error: " << e.what() << std::endl;

@@ -30,14 +30,14 @@ ob::SpaceInformationPtr pointInWalledSquare() {
   return si;
 }
 
-double euclidean(const ob::SpaceInformationPtr& si, const ob::State* a, const ob::State* b) {
-  return si->distance(a, b);
-}
-
 std::shared_ptr<DisplacementMotionValidator> validatorFor(const ob::SpaceInformationPtr& si,
                                                           double resolution) {
-  auto mv = std::make_shared<DisplacementMotionValidator>(
-      si, [si](const ob::State* a, const ob::State* b) { return euclidean(si, a, b); }, resolution);
+  // The bound holds the space, not `si`: si owns the validator, so holding
+  // si would make a reference cycle.
+  auto euclidean = [space = si->getStateSpace()](const ob::State* a, const ob::State* b) {
+    return space->distance(a, b);
+  };
+  auto mv = std::make_shared<DisplacementMotionValidator>(si, euclidean, resolution);
   si->setMotionValidator(mv);
   si->setup();
   return mv;

@@ -48,7 +48,7 @@ function start() {
   // The robot, and its ghosts at the start and the goal.
   const robotMaterials = new Map();
   const robotMaterial = (part) => {
-    // Apart from the levels' colours, and a shade darker for collision shapes.
+    // Colours unlike any level's; collision shapes a shade darker.
     const colour = part.set === 'visual' ? '#8fa3bf' : '#5d6d84';
     if (!robotMaterials.has(colour)) robotMaterials.set(colour, solidMaterial(colour));
     return robotMaterials.get(colour);
@@ -239,8 +239,9 @@ function start() {
     levelVisible: (k) => levelGroups[k].visible,
     setLevelVisible: (k, on) => { levelGroups[k].visible = on; render(); },
     hasRoadmap: (k) => levelGroups[k].children.length > 0,
-    worldMeshCount: () => world.children.filter((m) => m.geometry.index !== null &&
-      m.geometry.type === 'BufferGeometry').length,
+    // Obstacles drawn from the page's meshes (primitives have their own types).
+    worldMeshCount: () => world.children.filter((m) => m.geometry.type === 'BufferGeometry')
+      .length,
     render,
     scene,
     timings,
