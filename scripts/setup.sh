@@ -11,4 +11,9 @@ $SUDO apt-get install -y --no-install-recommends \
   libassimp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev \
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
-  nodejs npm chromium
+  chromium
+# The viewer bundles three.js with Node.js; a machine that has a Node.js of
+# its own (with npm inside) keeps it, since Debian's npm conflicts with it.
+if ! command -v npm > /dev/null; then
+  $SUDO apt-get install -y --no-install-recommends nodejs npm
+fi
