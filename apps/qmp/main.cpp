@@ -19,9 +19,9 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
-#include "view.h"
 #include "qmp/error.h"
 #include "qmp/problem/planner_factory.h"
+#include "view.h"
 
 namespace {
 
@@ -98,7 +98,8 @@ int main(int argc, char** argv) {
   planCmd->add_option("--output", plan.output, "Where to write the path as JSON")
       ->capture_default_str();
   planCmd->add_flag("--quiet", plan.quiet, "No progress on stderr");
-  planCmd->add_flag("--roadmap", plan.roadmap, "Add each level's roadmap to the JSON (for qmp view)");
+  planCmd->add_flag("--roadmap", plan.roadmap,
+                    "Add each level's roadmap to the JSON (for qmp view)");
   planCmd->add_option("--view", plan.view, "Also write a self-contained HTML viewer here");
   planCmd->add_option("--param", plan.params,
                       "Planner parameter KEY=VALUE (OMPL ParamSet), repeatable");

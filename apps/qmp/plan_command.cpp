@@ -1,7 +1,7 @@
-#include <filesystem>
 #include <cstdint>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -18,12 +18,12 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
-#include "view.h"
 #include "load_problem.h"
 #include "progress.h"
 #include "qmp/error.h"
 #include "qmp/planners/qmp.h"
 #include "qmp/problem/planner_factory.h"
+#include "view.h"
 
 namespace qmp::cli {
 
@@ -310,7 +310,8 @@ void addRoadmaps(json& doc, const ob::PlannerPtr& planner, const problem::Proble
     }
   }
   for (std::size_t k = 0; k < levels; ++k) {
-    doc["levels"][k]["roadmap"] = {{"vertices", vertices[k]}, {"edges", edges[k]}, {"path", json::array()}};
+    doc["levels"][k]["roadmap"] = {
+        {"vertices", vertices[k]}, {"edges", edges[k]}, {"path", json::array()}};
   }
 }
 

@@ -162,7 +162,7 @@ void pointsOfShape(const collision::Shape& shape, const Eigen::Isometry3d& pose,
                    ompl::RNG& rng, std::vector<Sample>& out) {
   using Kind = robot::Geometry::Kind;
   for (int i = 0; i < 8; ++i) {
-    Eigen::Vector3d p;
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
     switch (shape.kind) {
       case Kind::Box:
         for (int a = 0; a < 3; ++a) p[a] = rng.uniformReal(-0.5, 0.5) * shape.size[a];

@@ -76,13 +76,26 @@ std::shared_ptr<const collision::World> buildWorld(const ProblemSpec& spec,
   for (const auto& s : spec.world) {
     const std::string name = s.name.empty() ? "world[" + std::to_string(index) + "]" : s.name;
     robot::Geometry g;
-    g.kind = static_cast<robot::Geometry::Kind>(
+    switch (s.kind) {
+      case ShapeSpec::Kind::Box:
+        g.kind = robot::Geometry::Kind::Box;
+        break;
+      case ShapeSpec::Kind::Sphere:
+        g.kind = robot::Geometry::Kind::Sphere;
+        break;
+      case ShapeSpec::Kind::Cylinder:
+        g.kind = robot::Geometry::Kind::Cylinder;
+        break;
+      case ShapeSpec::Kind::Mesh:
+        g.kind = robot::Geometry::Kind::Mesh;
+        break;
+    }
         static_cast<int>(s.kind));  // same order: Box, Sphere, Cylinder, Mesh
-    g.size = s.size;
-    g.meshPath = s.meshPath;
-    g.scale = s.scale;
-    builder.add(name, g, s.pose.isometry());
-    ++index;
+        g.size = s.size;
+        g.meshPath = s.meshPath;
+        g.scale = s.scale;
+        builder.add(name, g, s.pose.isometry());
+        ++index;
   }
   if (!spec.worldUrdf.empty()) {
     const robot::Model w = robot::loadUrdf(spec.worldUrdf, packages, robot::BaseType::Fixed);
