@@ -90,12 +90,11 @@ std::shared_ptr<const collision::World> buildWorld(const ProblemSpec& spec,
         g.kind = robot::Geometry::Kind::Mesh;
         break;
     }
-        static_cast<int>(s.kind));  // same order: Box, Sphere, Cylinder, Mesh
-        g.size = s.size;
-        g.meshPath = s.meshPath;
-        g.scale = s.scale;
-        builder.add(name, g, s.pose.isometry());
-        ++index;
+    g.size = s.size;
+    g.meshPath = s.meshPath;
+    g.scale = s.scale;
+    builder.add(name, g, s.pose.isometry());
+    ++index;
   }
   if (!spec.worldUrdf.empty()) {
     const robot::Model w = robot::loadUrdf(spec.worldUrdf, packages, robot::BaseType::Fixed);
