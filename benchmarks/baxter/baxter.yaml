@@ -1,7 +1,10 @@
 # Experiment 4 of the QMP paper: Baxter (two 7-dof arms, fixed base) reaches
 # with both hands into two small openings in the top of a water tank.
 #
-# This file: the real Baxter, read in place from ../shared/assets/baxter (its URDF, meshes and MoveIt SRDF; needs ../shared beside the repository). The model has a 15th dof, head_pan, which no obstacle is near; it is the last level. baxter_primitive.yaml is the same problem without ../shared.
+# This file: the real Baxter, read in place from ../shared/assets/baxter
+# (its URDF, meshes and MoveIt SRDF; needs ../shared beside the repository).
+# The model has a 15th dof, head_pan, which no obstacle is near; it is the
+# last level. baxter_primitive.yaml is the same problem without ../shared.
 #
 # The world (metres, Baxter's torso frame: x forward, z up; the floor at
 # z = -0.93): the tank is a closed box, x in [0.55, 1.05], y in
@@ -12,8 +15,10 @@
 # neutral pose (SRDF left_neutral/right_neutral); at the goal each gripper
 # points down 0.15 m below the lid, its wrist inside its hole.
 #
-# Levels, hand-chosen as in the paper: R^5 < R^7 < R^12 < R^14 < R^15: the left
-# arm up to w0, the left arm, plus the right arm up to w0, both arms, and the head.
+# Levels, hand-chosen as in the paper: R^5 < R^7 < R^12 < R^14 < R^15:
+# the left arm up to w0, the left arm, plus the right arm up to w0, both
+# arms, then the full robot with the head. (`levels: auto` gives the same
+# nested robots, the right arm first.)
 #
 # Run: qmp bench benchmarks/baxter/baxter.yaml \
 #        --planners qmp,prm,rrtconnect,est,kpiece,qrrt --runs 10 --time-limit 60
@@ -27,9 +32,12 @@ levels:
     name: left-arm-to-w0
   - joints: [left_s0, left_s1, left_e0, left_e1, left_w0, left_w1, left_w2]
     name: left-arm
-  - joints: [left_s0, left_s1, left_e0, left_e1, left_w0, left_w1, left_w2, right_s0, right_s1, right_e0, right_e1, right_w0]
+  - joints: [left_s0, left_s1, left_e0, left_e1, left_w0, left_w1, left_w2,
+             right_s0, right_s1, right_e0, right_e1, right_w0]
     name: left-arm-right-arm-to-w0
-  - joints: [left_s0, left_s1, left_e0, left_e1, left_w0, left_w1, left_w2, right_s0, right_s1, right_e0, right_e1, right_w0, right_w1, right_w2]
+  - joints: [left_s0, left_s1, left_e0, left_e1, left_w0, left_w1, left_w2,
+             right_s0, right_s1, right_e0, right_e1, right_w0,
+             right_w1, right_w2]
     name: both-arms
   - full
 world:

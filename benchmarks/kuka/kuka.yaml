@@ -2,7 +2,10 @@
 # a windshield, a 0.5 x 0.8 x 0.01 m plate held face-on by a suction cup on
 # the flange, from a rack on its left through a window in a factory wall.
 #
-# This file: the real collision hulls, read in place from ../shared/assets/kuka_lwr (kuka_lwr_windshield.urdf; needs ../shared beside the repository). kuka_primitive.yaml is the same problem with primitive shapes.
+# This file: the real collision hulls, read in place from
+# ../shared/assets/kuka_lwr (through kuka_lwr_windshield.urdf; needs
+# ../shared beside the repository). kuka_primitive.yaml is the same problem
+# with primitive shapes.
 #
 # The world (metres; the robot's base frame at the origin, z up):
 #   - the robot stands on a pedestal (top at z = -0.02) on the floor (z = -0.8),
@@ -13,8 +16,9 @@
 #   - a rack on the left (top at z = 0.1) where the plate starts, lying
 #     flat, held from above,
 #   - beyond the wall a conveyor (top at z = 0.15); a pillar behind the robot.
-# The goal holds the plate upright beyond the wall, the arm reaching
-# through the window.
+# At the start the plate lies flat over the rack, its centre near
+# (0, 0.59, 0.22); at the goal the flange is at (0.74, 0, 0.6), the arm
+# reaching through the window and the plate upright beyond the wall.
 #
 # Levels, hand-chosen as in the paper: R^5 < R^7, the first five joints
 # (the arm up to the forearm, without the wrist and the plate), then all.
@@ -61,9 +65,23 @@ world:
     box: [0.3, 0.3, 2.8]
     pose: {xyz: [-0.7, -0.5, 0.6]}
 start:
-  joints: {lwr_arm_0_joint: 1.57, lwr_arm_1_joint: -0.77, lwr_arm_2_joint: 0.07, lwr_arm_3_joint: 1.46, lwr_arm_4_joint: -0.19, lwr_arm_5_joint: -0.83, lwr_arm_6_joint: 0.61}
+  joints:
+    lwr_arm_0_joint: 1.57
+    lwr_arm_1_joint: -0.77
+    lwr_arm_2_joint: 0.07
+    lwr_arm_3_joint: 1.46
+    lwr_arm_4_joint: -0.19
+    lwr_arm_5_joint: -0.83
+    lwr_arm_6_joint: 0.61
 goal:
-  joints: {lwr_arm_0_joint: 0, lwr_arm_1_joint: -0.747, lwr_arm_2_joint: 0, lwr_arm_3_joint: 0.831, lwr_arm_4_joint: 0, lwr_arm_5_joint: 0.007, lwr_arm_6_joint: 0}
+  joints:
+    lwr_arm_0_joint: 0
+    lwr_arm_1_joint: -0.747
+    lwr_arm_2_joint: 0
+    lwr_arm_3_joint: 0.831
+    lwr_arm_4_joint: 0
+    lwr_arm_5_joint: 0.007
+    lwr_arm_6_joint: 0
 planner:
   name: qmp
   time_limit: 60

@@ -16,8 +16,8 @@
 # The snake starts straight before wall 1 and ends straight beyond wall 3.
 #
 # Levels, hand-chosen as in the paper: R^3 < SE(3) < SE(3) x R^4.
-#   1. a sphere of radius 0.1 m at the head's centre, inflated by delta
-#      (1.2 by default) to the head's own radius, 0.12 m,
+#   1. a sphere in the head: the head's own, radius 0.12 m, at its
+#      centre, inflated by delta (1.2 by default) to 0.144 m,
 #   2. the head alone, SE(3): snake_head.urdf. The problem format cannot
 #      write "the root link and no joint" as a joint subset (`joints` wants
 #      at least one); `levels: auto` makes that level itself, see
@@ -32,7 +32,7 @@ robot:
   base: floating
   bounds: {min: [-1.5, -1.2, -1.2], max: [4.4, 1.2, 1.2]}
 levels:
-  - sphere: {radius: 0.1}
+  - sphere: {radius: 0.12}
     name: head-sphere
   - urdf: snake_head.urdf
     space: SE3

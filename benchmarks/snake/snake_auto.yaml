@@ -17,8 +17,9 @@
 #
 # Levels: `levels: auto`. qmp inscribes a sphere at the head's centre
 # (radius 0.12 m, the head's own, inflated by delta to 0.144 m), then the
-# root link alone (the head, SE(3)), then the full snake: the same three
-# levels as snake.yaml, except the sphere's radius.
+# root link alone (the head, SE(3)), then the full snake: the same nested
+# robots as the hand-chosen levels of snake.yaml, which writes the head
+# level as a URDF of its own.
 #
 # Run: qmp bench benchmarks/snake/snake_auto.yaml \
 #        --planners qmp,prm,rrtconnect,est,kpiece,qrrt --runs 10 --time-limit 60

@@ -117,6 +117,14 @@ BenchResult runBenchmark(const problem::Problem& problem, const BenchOptions& op
     planners.push_back(problem::makePlanner(name, problem, po));
   }
 
+  // ompl::tools::Benchmark reads the space's parameters, which include the
+  // default projection's cell sizes: reading them before the projection is
+  // set up indexes an empty vector (a crash seen in OMPL 1.5.2), so every
+  // level's projection is set up first.
+  for (const auto& level : problem.levels) {
+    const auto& space = level.si->getStateSpace();
+    if (space->hasDefaultProjection()) space->getDefaultProjection()->setup();
+  }
   og::SimpleSetup setup(problem.full());
   setup.setStartAndGoalStates(problem.startState(), problem.goalState());
   ot::Benchmark benchmark(setup, problem.name);
