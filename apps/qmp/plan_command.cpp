@@ -24,6 +24,7 @@
 #include "qmp/planners/qmp.h"
 #include "qmp/problem/planner_factory.h"
 #include "view.h"
+#include "view_roadmap.h"
 
 namespace qmp::cli {
 
@@ -280,41 +281,6 @@ std::map<std::string, std::string> parseParams(const std::vector<std::string>& p
   return parsed;
 }
 
-/// Each level's roadmap, its vertices lifted to the full robot's space
-/// (QMP::getPlannerData tags every vertex with its level, 1-based), for
-/// the viewer.
-void addRoadmaps(json& doc, const ob::PlannerPtr& planner, const problem::Problem& problem) {
-  ob::PlannerData data(problem.full());
-  planner->getPlannerData(data);
-  const std::size_t levels = doc["levels"].size();
-  std::vector<json> vertices(levels, json::array()), edges(levels, json::array());
-  std::vector<std::size_t> local(data.numVertices());
-  std::vector<std::size_t> count(levels, 0);
-  std::vector<double> reals;
-  for (unsigned i = 0; i < data.numVertices(); ++i) {
-    const int tag = data.getVertex(i).getTag();
-    const std::size_t k = levels == 1 ? 0 : static_cast<std::size_t>(std::max(tag, 1) - 1);
-    if (k >= levels) continue;
-    problem.full()->getStateSpace()->copyToReals(reals, data.getVertex(i).getState());
-    vertices[k].push_back(reals);
-    local[i] = count[k]++;
-  }
-  for (unsigned i = 0; i < data.numVertices(); ++i) {
-    std::vector<unsigned> out;
-    data.getEdges(i, out);
-    const int tag = data.getVertex(i).getTag();
-    const std::size_t k = levels == 1 ? 0 : static_cast<std::size_t>(std::max(tag, 1) - 1);
-    if (k >= levels) continue;
-    for (unsigned j : out) {
-      if (data.getVertex(j).getTag() == tag) edges[k].push_back({local[i], local[j]});
-    }
-  }
-  for (std::size_t k = 0; k < levels; ++k) {
-    doc["levels"][k]["roadmap"] = {
-        {"vertices", vertices[k]}, {"edges", edges[k]}, {"path", json::array()}};
-  }
-}
-
 int runPlan(const PlanArgs& planArgs) {
   const problem::Problem problem = loadProblem(planArgs.problem);
   if (!planArgs.quiet)
@@ -337,7 +303,7 @@ int runPlan(const PlanArgs& planArgs) {
   if (!planArgs.view.empty()) requireViewer(&problem);
   const PlanOutcome out = plan(args, problem, planner);
   json doc = toJson(args, problem, out);
-  if (planArgs.roadmap) addRoadmaps(doc, planner, problem);
+  if (planArgs.roadmap) addRoadmaps(doc, *planner, problem);
   if (file.is_open() && !(file << doc.dump(2) << '\n' << std::flush))
     throw InputError("cannot write the path to '" + output + "'");
   if (!planArgs.view.empty()) writeViewHtml(problem, doc, planArgs.view);
