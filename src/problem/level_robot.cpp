@@ -22,6 +22,17 @@ const double* jointPart(const LevelLayout& layout, const ob::State* s) {
   return r->as<ob::RealVectorStateSpace::StateType>()->values;
 }
 
+/// The first n coordinates of the base box.
+ob::RealVectorBounds baseBounds(unsigned n, const Eigen::Vector3d& lower,
+                                const Eigen::Vector3d& upper) {
+  ob::RealVectorBounds b(n);
+  for (unsigned i = 0; i < n; ++i) {
+    b.setLow(i, lower[i]);
+    b.setHigh(i, upper[i]);
+  }
+  return b;
+}
+
 }  // namespace
 
 void toConfiguration(const LevelLayout& layout, const ob::State* s, Eigen::Isometry3d& base,
@@ -85,33 +96,18 @@ ob::StateSpacePtr makeLevelSpace(const LevelLayout& layout, const robot::Model& 
     case LevelLayout::Base::R3: {
       const unsigned n = layout.base == LevelLayout::Base::R2 ? 2 : 3;
       auto r = std::make_shared<ob::RealVectorStateSpace>(n);
-      ob::RealVectorBounds b(n);
-      for (unsigned i = 0; i < n; ++i) {
-        b.setLow(i, lower[i]);
-        b.setHigh(i, upper[i]);
-      }
-      r->setBounds(b);
+      r->setBounds(baseBounds(n, lower, upper));
       return r;
     }
     case LevelLayout::Base::SE2: {
       auto se2 = std::make_shared<ob::SE2StateSpace>();
-      ob::RealVectorBounds b(2);
-      for (unsigned i = 0; i < 2; ++i) {
-        b.setLow(i, lower[i]);
-        b.setHigh(i, upper[i]);
-      }
-      se2->setBounds(b);
+      se2->setBounds(baseBounds(2, lower, upper));
       base = se2;
       break;
     }
     case LevelLayout::Base::SE3: {
       auto se3 = std::make_shared<ob::SE3StateSpace>();
-      ob::RealVectorBounds b(3);
-      for (unsigned i = 0; i < 3; ++i) {
-        b.setLow(i, lower[i]);
-        b.setHigh(i, upper[i]);
-      }
-      se3->setBounds(b);
+      se3->setBounds(baseBounds(3, lower, upper));
       base = se3;
       break;
     }
