@@ -197,7 +197,12 @@ void checkNesting(Problem& problem, const std::vector<LevelRobot>& robots, unsig
     const LevelRobot& outer = robots[k];
     if (!outer.checker) continue;
     const bool sameModel = nested.checker && &nested.checker->model() == &outer.checker->model();
-    if (sameModel) continue;  // the same links at the same poses: nested by construction
+    if (sameModel) {  // the same links at the same poses: nested by construction
+      problem.levels[k - 1].nesting = "nesting: level " + std::to_string(k) +
+                                      " is part of the robot of level " + std::to_string(k + 1) +
+                                      " (the same links at the same poses): nested by construction";
+      continue;
+    }
     const auto& bundle = problem.levels[k].si->getStateSpace();
     const auto& base = problem.levels[k - 1].si->getStateSpace();
     spaces::QuotientSpace quotient(bundle, base);
@@ -256,6 +261,7 @@ void checkNesting(Problem& problem, const std::vector<LevelRobot>& robots, unsig
       msg << "nesting: level " << k << " lies inside level " << k + 1 << " (" << samples
           << " random configurations)";
     }
+    problem.levels[k - 1].nesting = msg.str();
     problem.notices.push_back(msg.str());
   }
 }

@@ -211,6 +211,20 @@ std::string describeRobotLevel(const LevelSpec& level, const robot::Model& model
   return out.str();
 }
 
+Level::Kind levelKind(LevelSpec::Kind kind, LevelLayout::Base base) {
+  switch (kind) {
+    case LevelSpec::Kind::Sphere:
+      return base == LevelLayout::Base::R2 ? Level::Kind::Disk : Level::Kind::Sphere;
+    case LevelSpec::Kind::Subset:
+      return Level::Kind::Subset;
+    case LevelSpec::Kind::Urdf:
+      return Level::Kind::Urdf;
+    case LevelSpec::Kind::Full:
+      return Level::Kind::Full;
+  }
+  return Level::Kind::Full;
+}
+
 }  // namespace
 
 Problem buildProblem(const ProblemSpec& spec, const BuildOptions& options) {
@@ -379,6 +393,7 @@ Problem buildProblem(const ProblemSpec& spec, const BuildOptions& options) {
     level.name = levels[k].name.empty() ? "level" + std::to_string(k + 1) : levels[k].name;
     level.description = robots[k].description;
     level.resolution = resolution;
+    level.kind = levelKind(levels[k].kind, robots[k].layout.base);
     problem.levels.push_back(level);
   }
   // Consecutive levels must be quotients: the error names both levels.

@@ -28,6 +28,24 @@ ompl::base::ScopedState<> stateFromReals(const Problem& problem, const std::vect
 
 }  // namespace
 
+const char* kindName(Level::Kind kind) {
+  switch (kind) {
+    case Level::Kind::Builtin:
+      return "builtin";
+    case Level::Kind::Sphere:
+      return "sphere";
+    case Level::Kind::Disk:
+      return "disk";
+    case Level::Kind::Subset:
+      return "subset";
+    case Level::Kind::Urdf:
+      return "urdf";
+    case Level::Kind::Full:
+      return "full";
+  }
+  return "unknown";
+}
+
 std::vector<ompl::base::SpaceInformationPtr> Problem::levelSpaces() const {
   std::vector<ompl::base::SpaceInformationPtr> spaces;
   spaces.reserve(levels.size());

@@ -30,11 +30,22 @@ namespace qmp::problem {
 
 /// One level M_k: the nested robot's name, and its space with its checker.
 struct Level {
+  /// What the nested robot is: the level kinds of a problem file (a sphere
+  /// level of a planar base is a Disk), or Builtin for the analytic problems.
+  enum class Kind { Builtin, Sphere, Disk, Subset, Urdf, Full };
+
   std::string name;
   ompl::base::SpaceInformationPtr si;
   std::string description;  ///< the nested robot, e.g. "sphere r=0.12 m at link 'body'"
   double resolution{0.0};   ///< motion-check resolution (metres of displacement)
+  Kind kind{Kind::Builtin};
+  /// The nesting check of this level inside the next one, in words (the
+  /// same line as its notice); empty for the last level or when unchecked.
+  std::string nesting;
 };
+
+/// "builtin", "sphere", "disk", "subset", "urdf" or "full".
+const char* kindName(Level::Kind kind);
 
 /// The result of certifying a path.
 struct Certificate {
