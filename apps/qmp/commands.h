@@ -1,5 +1,6 @@
 /// @file
-/// @brief The `qmp plan` and `qmp bench` subcommands, after argument parsing.
+/// @brief The `qmp plan`, `qmp levels` and `qmp bench` subcommands, after
+/// argument parsing.
 ///
 /// Each returns the process exit code: 0 solved (plan: and certified),
 /// 1 not solved, and throws InputError for bad input (main makes it 2).
@@ -24,6 +25,16 @@ struct PlanArgs {
   std::vector<std::string> params;  ///< "KEY=VALUE"
   bool roadmap{false};              ///< add each level's roadmap to the JSON
   std::string view;                 ///< also write a viewer page here
+  /// Shorten a certified path with OMPL's PathSimplifier, then certify it
+  /// again (--no-simplify: false).
+  bool simplify{true};
+  std::vector<std::string> packagePath;  ///< --package-path folders
+};
+
+/// `qmp levels PROBLEM`: print the levels without planning.
+struct LevelsArgs {
+  std::string problem;
+  std::vector<std::string> packagePath;  ///< --package-path folders
 };
 
 struct BenchArgs {
@@ -43,6 +54,8 @@ struct BenchArgs {
 std::map<std::string, std::string> parseParams(const std::vector<std::string>& params);
 
 int runPlan(const PlanArgs& args);
+/// Returns 0 once the levels are printed.
+int runLevels(const LevelsArgs& args);
 int runBench(const BenchArgs& args);
 
 }  // namespace qmp::cli

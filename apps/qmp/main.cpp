@@ -1,7 +1,9 @@
 // qmp: plan or benchmark a problem from the command line.
 //
 //   qmp plan PROBLEM [--planner P] [--time-limit S] [--seed N] [--output FILE]
-//                    [--quiet] [--param KEY=VALUE ...]
+//                    [--quiet] [--param KEY=VALUE ...] [--no-simplify]
+//                    [--package-path DIR ...]
+//   qmp levels PROBLEM [--package-path DIR ...]
 //   qmp bench PROBLEM [--planners P1,P2,...] [--runs N] [--time-limit S] [--seed N]
 //                     [--log FILE.log] [--json FILE.json] [--simplify] [--quiet]
 //                     [--param KEY=VALUE ...]
@@ -103,6 +105,19 @@ int main(int argc, char** argv) {
   planCmd->add_option("--view", plan.view, "Also write a self-contained HTML viewer here");
   planCmd->add_option("--param", plan.params,
                       "Planner parameter KEY=VALUE (OMPL ParamSet), repeatable");
+  bool planNoSimplify = false;
+  planCmd->add_flag("--no-simplify", planNoSimplify,
+                    "Keep the raw certified path (default: shorten it with OMPL's "
+                    "PathSimplifier and certify it again)");
+  planCmd->add_option("--package-path", plan.packagePath,
+                      "A folder searched for package:// URIs, repeatable");
+
+  qmp::cli::LevelsArgs levels;
+  CLI::App* levelsCmd = app.add_subcommand(
+      "levels", "Print a problem's levels, their spaces and the nesting check, without planning");
+  levelsCmd->add_option("PROBLEM", levels.problem, problemHelp + ", or a problem file")->required();
+  levelsCmd->add_option("--package-path", levels.packagePath,
+                        "A folder searched for package:// URIs, repeatable");
 
   qmp::cli::BenchArgs bench;
   unsigned benchSeed = 0;
@@ -142,6 +157,7 @@ int main(int argc, char** argv) {
 
   ompl::msg::setLogLevel(verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
   // Before the problem is built: RNGs created earlier would not follow it.
+  plan.simplify = !planNoSimplify;
   if (planPlannerOpt->count() > 0) plan.planner = planPlanner;
   if (planTimeOpt->count() > 0) plan.timeLimit = planTimeLimit;
   if (planCmd->parsed() && planSeedOpt->count() > 0) {
@@ -155,6 +171,7 @@ int main(int argc, char** argv) {
 
   try {
     if (viewCmd->parsed()) return qmp::cli::runView(viewResult, viewOut, viewProblem);
+    if (levelsCmd->parsed()) return qmp::cli::runLevels(levels);
     return planCmd->parsed() ? qmp::cli::runPlan(plan) : qmp::cli::runBench(bench);
   } catch (const qmp::InputError& e) {
     std::cerr << "qmp: error: " << e.what() << std::endl;

@@ -12,9 +12,11 @@
 #include <vector>
 
 #include <ompl/base/PlannerData.h>
+#include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/quotientspace/QRRT.h>
 #include <ompl/util/RandomNumbers.h>
+#include <ompl/util/Time.h>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
@@ -34,6 +36,20 @@ using json = nlohmann::ordered_json;
 
 namespace {
 
+/// Path simplification. Each round is OMPL's vertex reduction then its
+/// shortcutting (both with their default step counts, which scale with the
+/// number of states); rounds repeat while one still shortens the path by
+/// more than kMinGain of its length, at most kMaxRounds times. No time
+/// budget, so that a seeded run gives the same path on any machine.
+/// The simplifier checks motions at the planning resolution, so a shortcut
+/// can graze an obstacle that the finer certificate sees: a rejected
+/// attempt starts again from the raw path, at most kAttempts times.
+namespace simplification {
+constexpr int kMaxRounds = 5;
+constexpr double kMinGain = 1e-3;
+constexpr int kAttempts = 3;
+}  // namespace simplification
+
 /// PlanArgs with the problem's defaults filled in.
 struct Settings {
   std::string planner;
@@ -41,6 +57,7 @@ struct Settings {
   std::optional<std::uint64_t> seed;
   std::map<std::string, std::string> params;
   bool quiet{false};
+  bool simplify{true};
 };
 
 /// The command line wins over the problem file, which wins over the defaults.
@@ -56,6 +73,7 @@ Settings resolve(const PlanArgs& args, const problem::Problem& problem) {
   if (!args.planner || *args.planner == problem.plannerName) s.params = problem.plannerParameters;
   for (const auto& [key, value] : parseParams(args.params)) s.params[key] = value;
   s.quiet = args.quiet;
+  s.simplify = args.simplify;
   return s;
 }
 
@@ -70,7 +88,11 @@ struct PlanOutcome {
   std::string status;  ///< solved, timeout, invalid start, invalid goal, uncertified, ...
   std::string reason;  ///< empty when solved
   double time{0.0};
-  std::optional<double> length;
+  std::optional<double> length;     ///< of the reported path (simplified if that certified)
+  std::optional<double> rawLength;  ///< of the planner's path
+  bool simplified{false};           ///< the reported path is the simplified one
+  double simplifyTime{0.0};
+  std::string simplifyNote;  ///< why the raw path is reported although simplification ran
   bool certified{false};
   double certificateResolution{0.0};
   std::vector<std::vector<double>> waypoints;
@@ -148,6 +170,36 @@ std::function<void(double)> progressReporter(const std::string& name,
   };
 }
 
+/// Shortens `path`, a certified path of the full robot, and certifies the
+/// result; `path` is left unchanged if the shortened path fails.
+void simplify(const problem::Problem& problem, og::PathGeometric& path, PlanOutcome& out) {
+  const ompl::time::point started = ompl::time::now();
+  og::PathSimplifier simplifier(problem.full());
+  std::string rejected;
+  for (int attempt = 0; attempt < simplification::kAttempts; ++attempt) {
+    og::PathGeometric shorter(path);
+    for (int round = 0; round < simplification::kMaxRounds; ++round) {
+      const double before = shorter.length();
+      simplifier.reduceVertices(shorter);
+      simplifier.shortcutPath(shorter);
+      if (shorter.length() >= before * (1.0 - simplification::kMinGain)) break;
+    }
+    const problem::Certificate cert = problem.certify(shorter);
+    if (cert.valid) {
+      path = std::move(shorter);
+      out.simplified = true;
+      break;
+    }
+    rejected = cert.reason;
+  }
+  out.simplifyTime = ompl::time::seconds(ompl::time::now() - started);
+  if (!out.simplified) {
+    out.simplifyNote = "the simplified path failed certification " +
+                       std::to_string(simplification::kAttempts) + " times (last: " + rejected +
+                       "); the raw path is reported";
+  }
+}
+
 PlanOutcome plan(const Settings& args, const problem::Problem& problem,
                  const ob::PlannerPtr& planner) {
   PlanOutcome out;
@@ -184,24 +236,27 @@ PlanOutcome plan(const Settings& args, const problem::Problem& problem,
   out.status = describeStatus(status);
 
   if (status == ob::PlannerStatus::EXACT_SOLUTION && setup.haveExactSolutionPath()) {
-    const og::PathGeometric& path = setup.getSolutionPath();
+    og::PathGeometric path = setup.getSolutionPath();
+    out.rawLength = path.length();
+    if (!problem.certify) {
+      out.status = "uncertified";
+      out.reason = "the problem has no certifier";
+    } else {
+      const problem::Certificate cert = problem.certify(path);
+      out.certified = cert.valid;
+      out.certificateResolution = cert.resolution;
+      if (!cert.valid) {
+        out.status = "uncertified";
+        out.reason = "the path failed certification: " + cert.reason;
+      } else if (args.simplify) {
+        simplify(problem, path, out);
+      }
+    }
     out.length = path.length();
     for (std::size_t i = 0; i < path.getStateCount(); ++i) {
       std::vector<double> reals;
       si.getStateSpace()->copyToReals(reals, path.getState(i));
       out.waypoints.push_back(std::move(reals));
-    }
-    if (!problem.certify) {
-      out.status = "uncertified";
-      out.reason = "the problem has no certifier";
-      return out;
-    }
-    const problem::Certificate cert = problem.certify(path);
-    out.certified = cert.valid;
-    out.certificateResolution = cert.resolution;
-    if (!cert.valid) {
-      out.status = "uncertified";
-      out.reason = "the path failed certification: " + cert.reason;
     }
     return out;
   }
@@ -237,12 +292,16 @@ json toJson(const Settings& args, const problem::Problem& problem, const PlanOut
               {"seed", args.seed ? *args.seed : std::uint64_t{ompl::RNG::getSeed()}},
               {"time", out.time},
               {"length", out.length ? json(*out.length) : json(nullptr)},
+              {"raw_length", out.rawLength ? json(*out.rawLength) : json(nullptr)},
+              {"simplified", out.simplified},
+              {"simplify_time", out.simplifyTime},
               {"certified", out.certified},
               {"certificate_resolution", out.certificateResolution},
               {"coordinates", problem.coordinateNames},
               {"waypoints", out.waypoints},
               {"levels", levels}};
   if (!out.reason.empty()) doc["reason"] = out.reason;
+  if (!out.simplifyNote.empty()) doc["simplify_note"] = out.simplifyNote;
   return doc;
 }
 
@@ -253,8 +312,15 @@ std::string summaryLine(const Settings& args, const PlanOutcome& out) {
   std::snprintf(numbers, sizeof numbers, " in %.3f s", out.time);
   line << numbers;
   if (out.length) {
-    std::snprintf(numbers, sizeof numbers, ", path length %.4g", *out.length);
+    std::snprintf(numbers, sizeof numbers, ", path length %.4g (raw %.4g", *out.length,
+                  out.rawLength.value_or(*out.length));
     line << numbers;
+    if (out.simplified) {
+      std::snprintf(numbers, sizeof numbers, ", simplified in %.3f s)", out.simplifyTime);
+      line << numbers;
+    } else {
+      line << (out.simplifyNote.empty() ? ", not simplified)" : ", simplified path rejected)");
+    }
   }
   if (out.certified) {
     std::snprintf(numbers, sizeof numbers, ", certified at %.3g m", out.certificateResolution);
@@ -282,7 +348,9 @@ std::map<std::string, std::string> parseParams(const std::vector<std::string>& p
 }
 
 int runPlan(const PlanArgs& planArgs) {
-  const problem::Problem problem = loadProblem(planArgs.problem);
+  LoadOptions loadOptions;
+  loadOptions.packagePath = planArgs.packagePath;
+  const problem::Problem problem = loadProblem(planArgs.problem, loadOptions);
   if (!planArgs.quiet)
     for (const std::string& notice : problem.notices) std::cerr << "qmp: note: " << notice << '\n';
   const Settings args = resolve(planArgs, problem);
@@ -308,6 +376,8 @@ int runPlan(const PlanArgs& planArgs) {
     throw InputError("cannot write the path to '" + output + "'");
   if (!planArgs.view.empty()) writeViewHtml(problem, doc, planArgs.view);
   std::cout << summaryLine(args, out) << std::endl;
+  if (!out.simplifyNote.empty() && !args.quiet)
+    std::cerr << "qmp plan: note: " << out.simplifyNote << std::endl;
   const bool solved = out.status == "solved" && out.certified;
   if (!solved) std::cerr << "qmp plan: not solved: " << out.reason << std::endl;
   return solved ? 0 : 1;

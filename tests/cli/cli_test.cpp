@@ -201,3 +201,93 @@ TEST_F(Cli, BenchPrintsATableAndWritesTheLogAndJson) {
   EXPECT_EQ(json.at("planners").at(0).at("runs"), 2);
   EXPECT_EQ(json.at("seed"), 1);
 }
+
+TEST_F(Cli, LevelsPrintsTheDoubleLsSphereAndBodyWithTheirSpacesAndTheNestingCheck) {
+  const CliRun r = qmp(std::string("levels '") + QMP_SOURCE_DIR + "/examples/double_l.yaml'");
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("double-l: 2 levels"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1. sphere  sphere   R3  dimension 3"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("2. full    full     SE3  dimension 6"), std::string::npos) << r.out;
+  // The delta-inflated sphere sticks out of the body on purpose.
+  EXPECT_NE(r.out.find("nesting: level 1 is not inside level 2: the sphere sticks out"),
+            std::string::npos)
+      << r.out;
+}
+
+TEST_F(Cli, LevelsPrintsTheKukaArmsR5AndR7) {
+  const CliRun r =
+      qmp(std::string("levels '") + QMP_SOURCE_DIR + "/benchmarks/kuka/kuka_primitive.yaml'");
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("arm-to-forearm  subset   R5  dimension 5"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("full     R7  dimension 7"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("nesting: level 1 is part of the robot of level 2"), std::string::npos)
+      << r.out;
+}
+
+TEST_F(Cli, LevelsOfAMissingMalformedOrNonNestingFileExitWith2AndNameIt) {
+  const CliRun missing = qmp("levels no/such/problem.yaml");
+  EXPECT_EQ(missing.exitCode, 2);
+  EXPECT_NE(missing.err.find("no/such/problem.yaml"), std::string::npos) << missing.err;
+  EXPECT_TRUE(missing.out.empty()) << missing.out;
+
+  std::ofstream(path("typo.yaml")) << "name: x\nrobt:\n  urdf: a.urdf\n";
+  const CliRun typo = qmp("levels typo.yaml");
+  EXPECT_EQ(typo.exitCode, 2);
+  EXPECT_NE(typo.err.find("typo.yaml:2:1: unknown key 'robt'"), std::string::npos) << typo.err;
+  EXPECT_TRUE(isOneLine(typo.err)) << typo.err;
+
+  std::ofstream(path("crossed.yaml"))
+      << "robot:\n  urdf: " << QMP_SOURCE_DIR
+      << "/benchmarks/kuka/kuka_lwr_windshield_primitive.urdf\n  base: fixed\n"
+         "levels:\n  - joints: [lwr_arm_0_joint, lwr_arm_1_joint]\n"
+         "  - joints: [lwr_arm_0_joint, lwr_arm_2_joint]\n  - full\n"
+         "start: {joints: {}}\ngoal: {joints: {lwr_arm_0_joint: 1}}\n";
+  const CliRun crossed = qmp("levels crossed.yaml");
+  EXPECT_EQ(crossed.exitCode, 2);
+  EXPECT_NE(crossed.err.find("levels 1 and 2 do not nest: joint 'lwr_arm_1_joint'"),
+            std::string::npos)
+      << crossed.err;
+}
+
+TEST_F(Cli, PlanSimplifiesTheCertifiedPathByDefaultAndReportsBothLengths) {
+  const qmp::problem::Problem problem = qmp::problem::makeBuiltin("builtin:planar-arm");
+  bool shorter = false;
+  for (int seed = 1; seed <= 5; ++seed) {
+    const std::string output = path("out" + std::to_string(seed) + ".json");
+    const CliRun r = qmp("plan builtin:planar-arm --seed " + std::to_string(seed) +
+                         " --quiet --output '" + output + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find(" (raw "), std::string::npos) << r.out;
+    const nlohmann::json json = nlohmann::json::parse(read(output));
+    ASSERT_TRUE(json.at("certified").get<bool>());
+    const double length = json.at("length").get<double>();
+    const double raw = json.at("raw_length").get<double>();
+    EXPECT_LE(length, raw + 1e-9) << "seed " << seed;
+    EXPECT_GE(json.at("simplify_time").get<double>(), 0.0);
+    if (json.at("simplified").get<bool>()) {
+      EXPECT_FALSE(json.contains("simplify_note"));
+    } else {
+      EXPECT_EQ(length, raw);
+      EXPECT_NE(json.at("simplify_note").get<std::string>().find("failed certification"),
+                std::string::npos);
+    }
+    shorter = shorter || length < raw - 1e-6;
+    // The reported path, simplified or not, still joins start and goal.
+    EXPECT_EQ(json.at("waypoints").front().get<std::vector<double>>(), problem.start);
+    EXPECT_EQ(json.at("waypoints").back().get<std::vector<double>>(), problem.goal);
+  }
+  EXPECT_TRUE(shorter) << "no seed's path got shorter";
+}
+
+TEST_F(Cli, PlanNoSimplifyReportsTheRawPath) {
+  const std::string output = path("out.json");
+  const CliRun r =
+      qmp("plan builtin:planar-arm --seed 3 --no-simplify --quiet --output '" + output + "'");
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("not simplified"), std::string::npos) << r.out;
+  const nlohmann::json json = nlohmann::json::parse(read(output));
+  EXPECT_TRUE(json.at("certified").get<bool>());
+  EXPECT_FALSE(json.at("simplified").get<bool>());
+  EXPECT_EQ(json.at("length").get<double>(), json.at("raw_length").get<double>());
+  EXPECT_EQ(json.at("simplify_time").get<double>(), 0.0);
+}
