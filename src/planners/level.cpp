@@ -397,7 +397,10 @@ bool Level::liftOrder(int order, const ob::PlannerTerminationCondition& ptc) {
 
 void Level::liftLowerPath(const ob::PlannerTerminationCondition& ptc) {
   if (lower_ == nullptr || lower_->pathVertices_.empty()) return;
-  for (int order = 0; order < 3 && !connected() && !ptc; ++order) liftOrder(order, ptc);
+  for (int order = 0; order < 3 && !connected() && !ptc; ++order) {
+    ++stats_.lifts;
+    if (liftOrder(order, ptc)) ++stats_.liftsConnected;
+  }
   publish();
 }
 

@@ -45,6 +45,8 @@ class QMP::Impl {
   }
 
   ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc, QMP& planner);
+  /// One OMPL_INFORM line per active level: where the samples went.
+  void reportLevels(const QMP& planner) const;
   void exportData(ob::PlannerData& data) const;
 
   std::vector<ob::SpaceInformationPtr> spaces_;
@@ -164,6 +166,17 @@ bool QMP::Impl::onConnected(const ob::PlannerTerminationCondition& ptc, QMP& pla
   return false;
 }
 
+void QMP::Impl::reportLevels(const QMP& planner) const {
+  for (std::size_t k = 0; k < active_; ++k) {
+    const LevelStats s = levels_[k]->stats();
+    OMPL_INFORM(
+        "%s: %s: %zu vertices, %zu edges, %zu samples (%zu invalid), %zu edges rejected, "
+        "%zu lifts (%zu connected)",
+        planner.getName().c_str(), levelName(k).c_str(), s.vertices, s.edges, s.samples,
+        s.invalidSamples, s.rejectedEdges, s.lifts, s.liftsConnected);
+  }
+}
+
 ob::PlannerStatus QMP::Impl::solve(const ob::PlannerTerminationCondition& ptc, QMP& planner) {
   planner.failureReason_.clear();
   if (!initialised_) {
@@ -190,8 +203,12 @@ ob::PlannerStatus QMP::Impl::solve(const ob::PlannerTerminationCondition& ptc, Q
         best->updatePath() && settings_.liftPath && !levels_[k + 1]->solved()) {
       levels_[k + 1]->liftLowerPath(ptc);
     }
-    if (onConnected(ptc, planner)) return ob::PlannerStatus::EXACT_SOLUTION;
+    if (onConnected(ptc, planner)) {
+      reportLevels(planner);
+      return ob::PlannerStatus::EXACT_SOLUTION;
+    }
   }
+  reportLevels(planner);
   std::ostringstream why;
   why << "timeout: no path for the full robot within the time limit; reached "
       << levelName(active_ - 1) << " of " << levels_.size() << " (vertices per level:";

@@ -75,6 +75,8 @@ struct LevelStats {
   std::size_t samples{0};
   std::size_t invalidSamples{0};
   std::size_t rejectedEdges{0};
+  std::size_t lifts{0};           ///< attempts to lift the lower path (per order)
+  std::size_t liftsConnected{0};  ///< of which connected start and goal
   bool solved{false};
 };
 
