@@ -45,6 +45,9 @@ struct BenchArgs {
   std::optional<unsigned> seed;
   std::string log{"bench.log"};
   std::string json{"bench.json"};
+  /// Planner Arena database and box plot; unset: the log path with
+  /// extension .db / .svg (none when the log is not written); "": none.
+  std::optional<std::string> db, plot;
   bool quiet{false};
   bool simplify{false};
   std::vector<std::string> params;  ///< "KEY=VALUE", for qmp

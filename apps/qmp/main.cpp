@@ -137,6 +137,13 @@ int main(int argc, char** argv) {
   benchCmd->add_option("--log", bench.log, "OMPL benchmark log ('' to skip)")
       ->capture_default_str();
   benchCmd->add_option("--json", bench.json, "JSON summary ('' to skip)")->capture_default_str();
+  benchCmd->add_option("--db", bench.db,
+                       "Planner Arena SQLite database, converted from the log by "
+                       "ompl_benchmark_statistics (Debian package ompl-demos); an existing file "
+                       "is removed first (default: the log path with extension .db; '' to skip)");
+  benchCmd->add_option("--plot", bench.plot,
+                       "SVG box plot of the run times per planner, unsolved runs at the time "
+                       "limit (default: the log path with extension .svg; '' to skip)");
   benchCmd->add_flag("--simplify", bench.simplify, "Simplify solved paths before measuring");
   benchCmd->add_flag("--quiet", bench.quiet, "No progress on stderr");
   benchCmd->add_option("--param", bench.params, "QMP parameter KEY=VALUE, repeatable");
