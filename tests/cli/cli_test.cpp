@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "qmp/bench/planner_arena.h"
 #include "qmp/problem/builtin.h"
 
 namespace fs = std::filesystem;
@@ -290,4 +291,41 @@ TEST_F(Cli, PlanNoSimplifyReportsTheRawPath) {
   EXPECT_FALSE(json.at("simplified").get<bool>());
   EXPECT_EQ(json.at("length").get<double>(), json.at("raw_length").get<double>());
   EXPECT_EQ(json.at("simplify_time").get<double>(), 0.0);
+}
+
+TEST_F(Cli, BenchWritesThePlannerArenaDatabaseAndTheBoxPlotBesideTheLog) {
+  if (qmp::bench::findExecutable(qmp::bench::kStatisticsTool).empty())
+    GTEST_SKIP() << qmp::bench::kStatisticsTool << " is not installed (Debian package ompl-demos)";
+  const CliRun r =
+      qmp("bench builtin:planar-arm --planners qmp,rrtconnect --runs 2 --time-limit 5 --seed 1");
+  ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
+  EXPECT_NE(read(dir_ / "bench.log").find("\nExperiment builtin:planar-arm\n"), std::string::npos);
+  const std::string db = read(dir_ / "bench.db");
+  EXPECT_GT(db.size(), 100u);
+  EXPECT_EQ(db.rfind("SQLite format 3", 0), 0u);
+  const std::string svg = read(dir_ / "bench.svg");
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u) << svg.substr(0, 80);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+  EXPECT_NE(svg.find(">qmp</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">rrtconnect</text>"), std::string::npos);
+  EXPECT_NE(r.err.find("wrote bench.db"), std::string::npos) << r.err;
+}
+
+TEST_F(Cli, BenchWithoutOmplDemosStopsBeforeTheRunsAndSaysToInstallIt) {
+  // The tool is looked up on PATH; the shell and qmp are started by full path.
+  struct RestorePath {
+    std::string saved = std::getenv("PATH") ? std::getenv("PATH") : "";
+    ~RestorePath() { ::setenv("PATH", saved.c_str(), 1); }
+  } restore;
+  ::setenv("PATH", (dir_ / "empty").c_str(), 1);
+  const CliRun r = qmp("bench builtin:planar-arm --planners rrtconnect --runs 1 --seed 1");
+  EXPECT_EQ(r.exitCode, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("ompl-demos"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("'bench.db'"), std::string::npos) << r.err;
+  EXPECT_TRUE(isOneLine(r.err)) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "bench.log"));
+  // With the database skipped, the same run needs no tool.
+  const CliRun skipped =
+      qmp("bench builtin:planar-arm --planners rrtconnect --runs 1 --seed 1 --db ''");
+  EXPECT_EQ(skipped.exitCode, 0) << skipped.out << skipped.err;
 }
