@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Runs the QMP paper's four experiments, each with one `qmp bench` command,
-# against OMPL's planners, and writes each one's OMPL log, JSON summary
-# (and whatever else `qmp bench` makes of the log) into
-# benchmarks/results/<experiment>/.
+# against OMPL's planners, and writes each one's OMPL log (<name>.log), JSON
+# summary (<name>.json), Planner Arena database (<name>.db, made from the log
+# by ompl_benchmark_statistics, Debian package ompl-demos) and box plot of
+# the run times (<name>.svg) into benchmarks/results/<name>/.
 #
 # Usage: benchmarks/run-paper.sh [--runs N] [--time-limit S] [--qmp PATH]
 #                                [--primitive] [--only NAME]...
@@ -35,7 +36,7 @@ while [ $# -gt 0 ]; do
     --qmp) qmp="$2"; shift 2 ;;
     --primitive) primitive=1; shift ;;
     --only) only+=("$2"); shift 2 ;;
-    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
     *) echo "run-paper.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -82,7 +83,8 @@ for entry in "${experiments[@]}"; do
   mkdir -p "$out"
   echo "== $name: $file ($runs runs x ${time_limit} s per planner)" >&2
   if ! "$qmp" bench "$file" --planners "$planners" --runs "$runs" --time-limit "$time_limit" \
-      --log "$out/$name.log" --json "$out/$name.json"; then
+      --log "$out/$name.log" --json "$out/$name.json" --db "$out/$name.db" \
+      --plot "$out/$name.svg"; then
     echo "run-paper.sh: $name failed" >&2
     status=1
   fi
