@@ -38,7 +38,10 @@ Level::Level(std::size_t index, ob::SpaceInformationPtr si, Level* lower,
       fibreB_(quotient_.fibre()),
       fibreC_(quotient_.fibre()),
       fibreD_(quotient_.fibre()) {
-  if (lower_ != nullptr) base_ = spaces::OwnedState(lower_->si_->getStateSpace());
+  if (lower_ != nullptr) {
+    base_ = spaces::OwnedState(lower_->si_->getStateSpace());
+    restriction_ = std::make_unique<PathRestriction>(si_, lower_->si_, quotient_, rng_);
+  }
   nn_->setDistanceFunction([this](const VertexId& a, const VertexId& b) {
     return si_->distance(graph_.state(a), graph_.state(b));
   });
@@ -80,10 +83,13 @@ LevelStats Level::stats() const {
 // --- sampling -------------------------------------------------------------
 
 GraphPoint Level::sampleLowerPath() {
-  const Level& L = *lower_;
   ++pathSamples_;
+  return lowerPathPoint(rng_.uniformReal(0.0, lower_->pathLength_));
+}
+
+GraphPoint Level::lowerPathPoint(double u) const {
+  const Level& L = *lower_;
   if (L.pathEdges_.empty()) return GraphPoint::atVertex(L.pathVertices_.front());
-  const double u = rng_.uniformReal(0.0, L.pathLength_);
   auto it = std::upper_bound(L.pathPrefix_.begin(), L.pathPrefix_.end(), u);
   std::size_t i = it == L.pathPrefix_.begin() ? 0 : std::size_t(it - L.pathPrefix_.begin()) - 1;
   i = std::min(i, L.pathEdges_.size() - 1);
@@ -96,16 +102,16 @@ GraphPoint Level::sampleLowerPath() {
 
 GraphPoint Level::sampleBundle() {
   GraphPoint anchor;
-  const double p =
-      settings_.pathBias / (1.0 + static_cast<double>(pathSamples_) / settings_.pathBiasDecay);
-  if (lower_->solved_ && settings_.pathBias > 0.0 && rng_.uniform01() < p) {
-    anchor = sampleLowerPath();
-  } else {
-    anchor = lower_->graph_.sampleRVE(rng_);
-  }
+  const double p = std::max(
+      settings_.pathBiasFloor,
+      settings_.pathBias / (1.0 + static_cast<double>(pathSamples_) / settings_.pathBiasDecay));
+  const bool onPath = lower_->solved_ && settings_.pathBias > 0.0 && rng_.uniform01() < p;
+  anchor = onPath ? sampleLowerPath() : lower_->graph_.sampleRVE(rng_);
   lower_->graph_.pointState(anchor, base_.get());
-  if (settings_.epsilon > 0.0) {
-    spaces::perturbInBall(*lower_->si_->getStateSpace(), rng_, settings_.epsilon, base_.get());
+  const double radius =
+      onPath && settings_.pathEpsilon >= 0.0 ? settings_.pathEpsilon : settings_.epsilon;
+  if (radius > 0.0) {
+    spaces::perturbInBall(*lower_->si_->getStateSpace(), rng_, radius, base_.get());
   }
   spaces::sampleUniform(*quotient_.fibre(), rng_, fibreA_.get());
   quotient_.lift(base_.get(), fibreA_.get(), qRand_.get());
@@ -114,9 +120,45 @@ GraphPoint Level::sampleBundle() {
 
 // --- growing --------------------------------------------------------------
 
+void Level::growRestriction() {
+  ++stats_.restrictionIterations;
+  constexpr double kTubePerEpsilon = 6.0;
+  const double tube = settings_.restrictionTube >= 0.0 ? settings_.restrictionTube
+                                                       : kTubePerEpsilon * settings_.epsilon;
+  const auto baseAt = [this](double s, ob::State* base) {
+    lower_->graph_.pointState(lowerPathPoint(s * lower_->pathLength_), base);
+  };
+  if (!restriction_->iterate(baseAt, tube,
+                             settings_.restrictionRange * si_->getMaximumExtent())) {
+    return;
+  }
+  ++stats_.restrictionConnected;
+  restriction_->solution(sectionStates_, sectionS_);
+  VertexId prev = start_;
+  for (std::size_t i = 0; i < sectionStates_.size(); ++i) {
+    prev = extend(prev, sectionStates_[i], lowerPathPoint(sectionS_[i] * lower_->pathLength_));
+  }
+  graph_.addEdge(prev, goal_, si_->distance(graph_.state(prev), graph_.state(goal_)));
+  // A later search (after a failed certification) starts afresh.
+  restriction_->reset(graph_.state(start_), graph_.state(goal_));
+  publish();
+}
+
+void Level::onNewLowerPath(const ob::PlannerTerminationCondition& ptc) {
+  if (restriction_ && settings_.restrictionShare > 0.0) {
+    restriction_->reset(graph_.state(start_), graph_.state(goal_));
+  }
+  if (settings_.liftPath) liftLowerPath(ptc);
+}
+
 void Level::grow(const ob::PlannerTerminationCondition& ptc) {
-  ++stats_.samples;
   ++growsSincePath_;
+  if (restriction_ && restriction_->active() && lower_->solved_ &&
+      !lower_->pathVertices_.empty() && rng_.uniform01() < settings_.restrictionShare) {
+    growRestriction();
+    return;
+  }
+  ++stats_.samples;
   GraphPoint anchor;
   if (lower_ == nullptr) {
     spaces::sampleUniform(*si_->getStateSpace(), rng_, qRand_.get());
@@ -125,7 +167,8 @@ void Level::grow(const ob::PlannerTerminationCondition& ptc) {
     // A thickened base can leave the lower free space; by the necessary
     // condition of nested robots (Theorem 1) the lift is then infeasible,
     // and the nested robot's check is the cheaper one.
-    if (settings_.epsilon > 0.0 && !lower_->si_->isValid(base_.get())) {
+    if ((settings_.epsilon > 0.0 || settings_.pathEpsilon > 0.0) &&
+        !lower_->si_->isValid(base_.get())) {
       ++stats_.invalidSamples;
       return;
     }

@@ -13,6 +13,7 @@
 #include <ompl/datastructures/NearestNeighbors.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "path_restriction.h"
 #include "qmp/planners/graph_search.h"
 #include "qmp/planners/qmp.h"
 #include "qmp/planners/roadmap.h"
@@ -46,6 +47,9 @@ class Level {
   /// Recomputes p_k, the shortest path on G_k. Returns true if it is new or
   /// shorter than before.
   bool updatePath();
+  /// The lower level has a new (or shorter) solution path: restarts the
+  /// search of its restriction and lifts it (if lift_path is on).
+  void onNewLowerPath(const ompl::base::PlannerTerminationCondition& ptc);
   /// Lifts the lower level's solution path in the three fibre orders
   /// (fibre first, fibre last, together), with side steps.
   void liftLowerPath(const ompl::base::PlannerTerminationCondition& ptc);
@@ -88,6 +92,9 @@ class Level {
   std::size_t growsSincePath_{0};
 
   LevelStats stats_;
+  std::unique_ptr<PathRestriction> restriction_;  // levels k > 1
+  std::vector<const ompl::base::State*> sectionStates_;
+  std::vector<double> sectionS_;
 
   // Scratch, allocated once: the hot loop allocates nothing but the
   // states of new vertices.
@@ -100,6 +107,11 @@ class Level {
   void sampleLevel1();
   GraphPoint sampleBundle();
   GraphPoint sampleLowerPath();
+  /// The point of the lower shortest path at arc length u.
+  GraphPoint lowerPathPoint(double u) const;
+  /// One RRT-Connect iteration over p_{k-1}; on success adds the section
+  /// found to G_k, which connects start and goal.
+  void growRestriction();
   void neighbours(VertexId v);
   void connectStraight(VertexId from, VertexId to,
                        const ompl::base::PlannerTerminationCondition& ptc);

@@ -126,7 +126,7 @@ ob::PlannerStatus QMP::Impl::initialise(QMP& planner) {
 void QMP::Impl::activate(std::size_t k, const ob::PlannerTerminationCondition& ptc) {
   levels_[k]->init(starts_[k].get(), goals_[k].get());
   active_ = k + 1;
-  if (k > 0 && settings_.liftPath) levels_[k]->liftLowerPath(ptc);
+  if (k > 0) levels_[k]->onNewLowerPath(ptc);
 }
 
 bool QMP::Impl::onConnected(const ob::PlannerTerminationCondition& ptc, QMP& planner) {
@@ -171,9 +171,10 @@ void QMP::Impl::reportLevels(const QMP& planner) const {
     const LevelStats s = levels_[k]->stats();
     OMPL_INFORM(
         "%s: %s: %zu vertices, %zu edges, %zu samples (%zu invalid), %zu edges rejected, "
-        "%zu lifts (%zu connected)",
+        "%zu lifts (%zu connected), %zu restriction iterations (%zu connected)",
         planner.getName().c_str(), levelName(k).c_str(), s.vertices, s.edges, s.samples,
-        s.invalidSamples, s.rejectedEdges, s.lifts, s.liftsConnected);
+        s.invalidSamples, s.rejectedEdges, s.lifts, s.liftsConnected, s.restrictionIterations,
+        s.restrictionConnected);
   }
 }
 
@@ -200,8 +201,8 @@ ob::PlannerStatus QMP::Impl::solve(const ob::PlannerTerminationCondition& ptc, Q
     const std::size_t k = best->index();
     // A solved lower level whose shortest path improved lifts it again.
     if (k + 1 < active_ && best->growsSincePathUpdate() >= settings_.pathRefreshInterval &&
-        best->updatePath() && settings_.liftPath && !levels_[k + 1]->solved()) {
-      levels_[k + 1]->liftLowerPath(ptc);
+        best->updatePath() && !levels_[k + 1]->solved()) {
+      levels_[k + 1]->onNewLowerPath(ptc);
     }
     if (onConnected(ptc, planner)) {
       reportLevels(planner);
@@ -302,6 +303,23 @@ QMP::QMP(std::vector<ob::SpaceInformationPtr> levels, const std::string& name)
   p.declareParam<double>(
       "path_bias_decay", [this](double v) { settings_.pathBiasDecay = std::max(1e-9, v); },
       [this] { return settings_.pathBiasDecay; });
+  p.declareParam<double>(
+      "restriction_share",
+      [this](double v) { settings_.restrictionShare = std::clamp(v, 0.0, 1.0); },
+      [this] { return settings_.restrictionShare; });
+  p.declareParam<double>(
+      "restriction_range",
+      [this](double v) { settings_.restrictionRange = std::clamp(v, 1e-6, 1.0); },
+      [this] { return settings_.restrictionRange; });
+  p.declareParam<double>(
+      "restriction_tube", [this](double v) { settings_.restrictionTube = v; },
+      [this] { return settings_.restrictionTube; });
+  p.declareParam<double>(
+      "path_bias_floor", [this](double v) { settings_.pathBiasFloor = std::clamp(v, 0.0, 1.0); },
+      [this] { return settings_.pathBiasFloor; });
+  p.declareParam<double>(
+      "path_epsilon", [this](double v) { settings_.pathEpsilon = v; },
+      [this] { return settings_.pathEpsilon; });
   p.declareParam<double>(
       "epsilon", [this](double v) { settings_.epsilon = std::max(0.0, v); },
       [this] { return settings_.epsilon; });

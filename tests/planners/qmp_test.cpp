@@ -167,6 +167,41 @@ TEST_F(QMPTest, SolvesHypercube6WithoutPathLiftingWithTheGraphOrPlainMetricAndCo
   }
 }
 
+TEST_F(QMPTest, TheRestrictionSearchAloneLiftsANonSpuriousLowerPath) {
+  // Every lower path of the hypercube has a feasible section above it, so
+  // with lifting off and every growth call of a solved level spent on the
+  // restriction, each level above the first connects through it.
+  auto levels = hypercube(6);
+  QMP planner(levels);
+  planner.setSeed(5);
+  planner.settings().liftPath = false;
+  ASSERT_TRUE(planner.params().setParam("restriction_share", "1"));
+  certifyWith(planner, levels.back(), [](const ob::State* s) { return hypercubeValid(s, 6); });
+  planner.setProblemDefinition(problem(levels.back(), ones(6, 0.0), ones(6, 1.0)));
+  planner.setup();
+  ASSERT_EQ(planner.solve(60.0), ob::PlannerStatus::EXACT_SOLUTION) << planner.failureReason();
+  auto path = planner.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
+  expectValidPath(*path, levels.back(), [](const ob::State* s) { return hypercubeValid(s, 6); });
+  const auto stats = planner.levelStats();
+  EXPECT_EQ(stats.front().restrictionIterations, 0u);  // level 1 has no lower path
+  for (std::size_t k = 1; k < stats.size(); ++k) {
+    EXPECT_GE(stats[k].restrictionConnected, 1u) << "level " << k + 1;
+    EXPECT_EQ(stats[k].samples, 0u) << "level " << k + 1;
+  }
+}
+
+TEST_F(QMPTest, RestrictionShareZeroIsThePapersSamplingOnly) {
+  auto levels = hypercube(5);
+  QMP planner(levels);
+  planner.setSeed(2);
+  ASSERT_TRUE(planner.params().setParam("restriction_share", "0"));
+  planner.settings().liftPath = false;
+  planner.setProblemDefinition(problem(levels.back(), ones(5, 0.0), ones(5, 1.0)));
+  planner.setup();
+  ASSERT_EQ(planner.solve(60.0), ob::PlannerStatus::EXACT_SOLUTION) << planner.failureReason();
+  for (const auto& level : planner.levelStats()) EXPECT_EQ(level.restrictionIterations, 0u);
+}
+
 TEST_F(QMPTest, OneLevelIsPrmAndSolvesWhatOmplsPrmSolves) {
   auto si = realLevel(2, mazeValid);
   og::PRM prm(si);

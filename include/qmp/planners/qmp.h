@@ -47,8 +47,15 @@ struct QMPSettings {
   double pathBias{0.8};
   /// p = pathBias / (1 + n / pathBiasDecay), n = samples taken from the path.
   double pathBiasDecay{500.0};
+  /// Beyond the paper: p never drops below this floor (0: the paper's
+  /// diminishing bias, which tends to 0).
+  double pathBiasFloor{0.0};
   /// Heuristic (b): radius of the graph-thickening ball (0 turns it off).
   double epsilon{0.01};
+  /// Beyond the paper: the thickening radius of samples drawn from the
+  /// lower shortest path (negative: epsilon, as in the paper). A wider tube
+  /// around p_{k-1} finds the sections that pass beside a spurious path.
+  double pathEpsilon{-1.0};
   /// Beyond the paper: lift the lower solution path whenever it improves.
   bool liftPath{true};
   unsigned sideStepTries{8};      ///< side steps in the fibre per blocked point
@@ -58,6 +65,18 @@ struct QMPSettings {
   /// already in its component. false skips them (fewer motion checks, a
   /// sparser roadmap).
   bool connectWithinComponent{true};
+  /// Beyond the paper: the share of a level's growth calls spent on one
+  /// RRT-Connect iteration in the restriction of M_k over the lower
+  /// shortest path p_{k-1} (0: the paper, which only samples it). 0.8
+  /// measured best on the double L-shape (20 seeds, median 0.12 s against
+  /// 0.39 s at 0.5 and about 1.6 s without; benchmarks/README.md).
+  double restrictionShare{0.8};
+  /// Extension step of that search, as a fraction of M_k's maximum extent.
+  double restrictionRange{0.05};
+  /// Thickening of the restriction's base samples, in the lower space's
+  /// units (negative: 6 epsilon, so 0.06 for free-floating robots and 0.6
+  /// rad for fixed-base arms with the paper's epsilon).
+  double restrictionTube{-1.0};
   /// Growth calls of a solved level between two updates of its shortest
   /// path p_k (an improved p_k is lifted to the level above).
   unsigned pathRefreshInterval{64};
@@ -77,6 +96,8 @@ struct LevelStats {
   std::size_t rejectedEdges{0};
   std::size_t lifts{0};           ///< attempts to lift the lower path (per order)
   std::size_t liftsConnected{0};  ///< of which connected start and goal
+  std::size_t restrictionIterations{0};  ///< RRT-Connect iterations over p_{k-1}
+  std::size_t restrictionConnected{0};   ///< of which connected start and goal
   bool solved{false};
 };
 

@@ -1,0 +1,76 @@
+// The restriction of level k over the lower solution path p_{k-1}: the
+// states of M_k whose projection lies on (or, thickened, near) p_{k-1}.
+// Beyond the paper, which only samples it (heuristic (a), path bias): a
+// bidirectional RRT (RRT-Connect) searches this space of dimension
+// 1 + dim(fibre) from q^I_k and q^G_k. When p_{k-1} is not spurious, a
+// feasible section over it is found in far fewer checks than the roadmap
+// needs to cover M_k; when it is, the roadmap goes on as in the paper.
+// Private to planners/.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/datastructures/NearestNeighbors.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "qmp/spaces/owned_state.h"
+#include "qmp/spaces/quotient_space.h"
+
+namespace qmp::planners {
+
+class PathRestriction {
+ public:
+  /// Writes the base state at arc-length fraction s in [0, 1] of p_{k-1}.
+  using BaseAt = std::function<void(double s, ompl::base::State* base)>;
+
+  PathRestriction(ompl::base::SpaceInformationPtr si, ompl::base::SpaceInformationPtr lowerSi,
+                  const spaces::QuotientSpace& quotient, ompl::RNG& rng);
+  ~PathRestriction();
+
+  /// Starts over (for a new p_{k-1}) with the trees rooted at `start` and
+  /// `goal`, states of M_k. The node storage is kept for reuse.
+  void reset(const ompl::base::State* start, const ompl::base::State* goal);
+  bool active() const { return count_ > 0; }
+
+  /// One iteration of RRT-Connect: a sample of the restriction (base at a
+  /// uniform s, moved uniformly within `tube` of it, fibre uniform), an
+  /// extension of one tree towards it by at most `range`, and a greedy
+  /// connection of the other tree. True once the trees meet.
+  bool iterate(const BaseAt& baseAt, double tube, double range);
+
+  /// After iterate() returned true: the states strictly between start and
+  /// goal, in order, with their path parameter s.
+  void solution(std::vector<const ompl::base::State*>& states, std::vector<double>& s) const;
+
+  std::size_t nodes() const { return count_; }
+
+ private:
+  enum class Extension { Trapped, Advanced, Reached };
+  static constexpr std::size_t kQuery = static_cast<std::size_t>(-1);
+
+  ompl::base::SpaceInformationPtr si_, lowerSi_;
+  const spaces::QuotientSpace& quotient_;
+  ompl::RNG& rng_;
+  std::vector<spaces::OwnedState> states_;  // node storage, reused across resets
+  std::vector<std::size_t> parent_;
+  std::vector<double> s_;
+  std::size_t count_{0};
+  std::shared_ptr<ompl::NearestNeighbors<std::size_t>> trees_[2];
+  double range_{0.0};
+  int grow_{0};                         // the tree that extends next
+  std::size_t meetA_{0}, meetB_{0};     // the two nodes that met (start tree, goal tree)
+  const ompl::base::State* query_{nullptr};
+  spaces::OwnedState qRand_, qNew_, base_, fibre_;
+
+  const ompl::base::State* state(std::size_t i) const {
+    return i == kQuery ? query_ : states_[i].get();
+  }
+  std::size_t addNode(const ompl::base::State* q, std::size_t parent, double s, int tree);
+  Extension extend(int tree, const ompl::base::State* target, double sTarget, std::size_t& added);
+};
+
+}  // namespace qmp::planners
