@@ -96,6 +96,23 @@ PlannerSummary summarize(const std::string& name, const ot::Benchmark::PlannerEx
   return s;
 }
 
+/// SpaceInformation::setup() copies its state space's parameters, and those
+/// of a projection ("projection.cellsize.0", ...) are getters bound to the
+/// projection object. StateSpace::setup() registers new projections in place
+/// of the old ones (RealVectorStateSpace draws a new random one each time), so
+/// once a second SpaceInformation on the same space is set up (a certifier's,
+/// a planner's), the first one's copies read freed projections, and
+/// ompl::tools::Benchmark reads them: SimpleSetup::print before the runs,
+/// ParamSet::getParams before each planner's runs. Copying the space's current
+/// parameters again, as SpaceInformation::setup() does, binds them to the
+/// live projections.
+void refreshParams(const ob::SpaceInformationPtr& si) {
+  if (!si) return;
+  ob::ParamSet& params = si->params();
+  params.clear();
+  params.include(si->getStateSpace()->params());
+}
+
 void writeFile(const std::string& path, const std::string& what,
                const std::function<bool(std::ostream&)>& write) {
   std::ofstream out(path);
@@ -117,18 +134,23 @@ BenchResult runBenchmark(const problem::Problem& problem, const BenchOptions& op
     planners.push_back(problem::makePlanner(name, problem, po));
   }
 
-  // ompl::tools::Benchmark reads the space's parameters, which include the
-  // default projection's cell sizes: reading them before the projection is
-  // set up indexes an empty vector (a crash seen in OMPL 1.5.2), so every
-  // level's projection is set up first.
-  for (const auto& level : problem.levels) {
-    const auto& space = level.si->getStateSpace();
-    if (space->hasDefaultProjection()) space->getDefaultProjection()->setup();
-  }
   og::SimpleSetup setup(problem.full());
   setup.setStartAndGoalStates(problem.startState(), problem.goalState());
+  // The problem's certifier, or a planner's constructor, may have set up a
+  // second SpaceInformation on a level's space. The planners' setup() inside
+  // Benchmark leaves set-up spaces alone. (Setting the planners up here first
+  // would break QRRT: Benchmark then hands it the problem definition again,
+  // and OMPL's QRRT, once set up, keeps a pointer into the first one.)
+  for (const auto& level : problem.levels) refreshParams(level.si);
+  for (const ob::PlannerPtr& p : planners) refreshParams(p->getSpaceInformation());
   ot::Benchmark benchmark(setup, problem.name);
   for (const ob::PlannerPtr& p : planners) benchmark.addPlanner(p);
+  // A planner's runs may set up a space again; Benchmark reads the next
+  // planner's parameters right after this event.
+  benchmark.setPlannerSwitchEvent([&problem](const ob::PlannerPtr& planner) {
+    refreshParams(problem.full());
+    refreshParams(planner->getSpaceInformation());
+  });
 
   std::vector<unsigned> finished(planners.size(), 0), uncertified(planners.size(), 0);
   std::vector<std::vector<std::string>> notes(planners.size());

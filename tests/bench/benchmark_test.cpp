@@ -2,10 +2,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
+#include <ompl/base/SpaceInformation.h>
 #include <ompl/util/RandomNumbers.h>
 #include <unistd.h>
 #include <nlohmann/json.hpp>
@@ -114,6 +116,43 @@ TEST_F(BenchmarkTest, CountsARunWhosePathFailsCertificationAsUnsolved) {
   ASSERT_EQ(s.notes.size(), 1u);
   EXPECT_NE(s.notes[0].find("segment 0 collides"), std::string::npos);
   EXPECT_DOUBLE_EQ(s.times[0], options.timeLimit);
+}
+
+// The builtin problems set up their certifier's SpaceInformation on the full
+// level's space after the level's own, and StateSpace::setup() replaces the
+// space's projections: the level's copied "projection.cellsize.*" parameters
+// then read freed projections. Benchmark reads them into the log (once in the
+// setup, once per planner), which crashed, or logged a dead projection's cell
+// sizes, until runBenchmark re-copied them from the space.
+TEST_F(BenchmarkTest, LogsTheLiveProjectionsCellSizesForEveryPlanner) {
+  const qmp::problem::Problem problem = qmp::problem::makeBuiltin("builtin:hypercube-8");
+  qb::BenchOptions options = twoPlanners(2, 0.2);
+  options.planners = {"qmp", "est", "kpiece", "rrtconnect", "prm"};
+  options.logPath = path("bench.log");
+  const qb::BenchResult result = qb::runBenchmark(problem, options);
+  ASSERT_EQ(result.planners.size(), options.planners.size());
+
+  std::map<std::string, std::string> live;
+  problem.full()->getStateSpace()->params().getParams(live);
+  std::map<std::string, std::string> expected;
+  for (const auto& [key, value] : live)
+    if (key.rfind("projection.cellsize.", 0) == 0) expected[key] = value;
+  ASSERT_FALSE(expected.empty()) << "the space of R^8 has no default projection";
+
+  // "key = value" lines: the setup's settings, then each planner's common properties.
+  std::istringstream log(read(options.logPath));
+  std::map<std::string, unsigned> seen;
+  for (std::string line; std::getline(log, line);) {
+    if (line.rfind("projection.cellsize.", 0) != 0) continue;
+    const auto eq = line.find(" = ");
+    ASSERT_NE(eq, std::string::npos) << line;
+    const std::string key = line.substr(0, eq);
+    ASSERT_EQ(expected.count(key), 1u) << line;
+    EXPECT_EQ(line.substr(eq + 3), expected[key]) << key;
+    ++seen[key];
+  }
+  for (const auto& [key, value] : expected)
+    EXPECT_EQ(seen[key], 1 + options.planners.size()) << key;
 }
 
 TEST_F(BenchmarkTest, RejectsAnUnknownPlannerBeforeAnyRun) {
