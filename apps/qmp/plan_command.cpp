@@ -41,13 +41,14 @@ namespace {
 /// number of states); rounds repeat while one still shortens the path by
 /// more than kMinGain of its length, at most kMaxRounds times. No time
 /// budget, so that a seeded run gives the same path on any machine.
-/// The simplifier checks motions at the planning resolution, so a shortcut
-/// can graze an obstacle that the finer certificate sees: a rejected
-/// attempt starts again from the raw path, at most kAttempts times.
+/// The first attempt checks motions at the planning resolution (fast), so
+/// a shortcut can graze an obstacle that the finer certificate sees; the
+/// second starts again from the raw path and checks motions at the
+/// certificate's resolution, where the problem has one.
 namespace simplification {
 constexpr int kMaxRounds = 5;
 constexpr double kMinGain = 1e-3;
-constexpr int kAttempts = 3;
+constexpr int kAttempts = 2;
 }  // namespace simplification
 
 /// PlanArgs with the problem's defaults filled in.
@@ -174,10 +175,16 @@ std::function<void(double)> progressReporter(const std::string& name,
 /// result; `path` is left unchanged if the shortened path fails.
 void simplify(const problem::Problem& problem, og::PathGeometric& path, PlanOutcome& out) {
   const ompl::time::point started = ompl::time::now();
-  og::PathSimplifier simplifier(problem.full());
   std::string rejected;
   for (int attempt = 0; attempt < simplification::kAttempts; ++attempt) {
-    og::PathGeometric shorter(path);
+    // OMPL's simplifier checks motions with the path's own
+    // SpaceInformation, so the path is rebuilt on the one wanted.
+    const ob::SpaceInformationPtr& si = attempt > 0 && problem.certificateSi
+                                            ? problem.certificateSi
+                                            : problem.full();
+    og::PathSimplifier simplifier(si);
+    og::PathGeometric shorter(si);
+    for (std::size_t i = 0; i < path.getStateCount(); ++i) shorter.append(path.getState(i));
     for (int round = 0; round < simplification::kMaxRounds; ++round) {
       const double before = shorter.length();
       simplifier.reduceVertices(shorter);

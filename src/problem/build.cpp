@@ -477,6 +477,7 @@ Problem buildProblem(const ProblemSpec& spec, const BuildOptions& options) {
                              : std::min(kCertificateResolution, problem.levels.back().resolution);
   detail::wireLevel(fine, robots.back(), certRes);
   problem.certify = makeCertifier(fine);
+  problem.certificateSi = fine;
 
   auto scene = std::make_shared<Scene>();
   scene->model = model;

@@ -83,6 +83,10 @@ struct Problem {
   double delta{1.2};     ///< clearance inflation of the sphere/disk level, if any
   /// Re-checks a path of the full robot at a fine resolution (metres).
   std::function<Certificate(const ompl::geometric::PathGeometric&)> certify;
+  /// The full robot's space with motions checked at the certificate's
+  /// resolution (null if the problem has none), for work whose result must
+  /// pass `certify`, such as path simplification.
+  ompl::base::SpaceInformationPtr certificateSi;
   /// What a user should know: chosen levels, the nesting check, defaults.
   std::vector<std::string> notices;
   /// The problem file this came from (empty for a built-in problem).
