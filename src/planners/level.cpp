@@ -77,6 +77,10 @@ LevelStats Level::stats() const {
   s.edges = graph_.edgeCount();
   s.totalLength = graph_.totalLength();
   s.solved = solved_;
+  if (restriction_ && restriction_->active()) {
+    s.restrictionStartReach = restriction_->startReach();
+    s.restrictionGoalReach = restriction_->goalReach();
+  }
   return s;
 }
 
@@ -123,8 +127,15 @@ GraphPoint Level::sampleBundle() {
 void Level::growRestriction() {
   ++stats_.restrictionIterations;
   constexpr double kTubePerEpsilon = 6.0;
-  const double tube = settings_.restrictionTube >= 0.0 ? settings_.restrictionTube
-                                                       : kTubePerEpsilon * settings_.epsilon;
+  constexpr unsigned kMaxDoublings = 12;
+  double tube = settings_.restrictionTube >= 0.0 ? settings_.restrictionTube
+                                                 : kTubePerEpsilon * settings_.epsilon;
+  if (settings_.restrictionWiden > 0) {
+    const auto doublings = std::min<std::size_t>(
+        kMaxDoublings, restriction_->iterations() / settings_.restrictionWiden);
+    tube = std::min(tube * static_cast<double>(1u << doublings),
+                    lower_->si_->getMaximumExtent());
+  }
   const auto baseAt = [this](double s, ob::State* base) {
     lower_->graph_.pointState(lowerPathPoint(s * lower_->pathLength_), base);
   };

@@ -40,11 +40,15 @@ std::size_t PathRestriction::addNode(const ob::State* q, std::size_t parent, dou
   parent_[i] = parent;
   s_[i] = s;
   trees_[tree]->add(i);
+  reach_[tree] = tree == 0 ? std::max(reach_[0], s) : std::min(reach_[1], s);
   return i;
 }
 
 void PathRestriction::reset(const ob::State* start, const ob::State* goal) {
   count_ = 0;
+  iterations_ = 0;
+  reach_[0] = 0.0;
+  reach_[1] = 1.0;
   for (auto& tree : trees_) tree->clear();
   addNode(start, kQuery, 0.0, 0);
   addNode(goal, kQuery, 1.0, 1);
@@ -73,6 +77,7 @@ PathRestriction::Extension PathRestriction::extend(int tree, const ob::State* ta
 
 bool PathRestriction::iterate(const BaseAt& baseAt, double tube, double range) {
   range_ = range;
+  ++iterations_;
   const double s = rng_.uniform01();
   baseAt(s, base_.get());
   if (tube > 0.0) {

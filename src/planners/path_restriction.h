@@ -47,6 +47,13 @@ class PathRestriction {
   void solution(std::vector<const ompl::base::State*>& states, std::vector<double>& s) const;
 
   std::size_t nodes() const { return count_; }
+  /// How far along p_{k-1} each tree got: the largest s of the start tree
+  /// and the smallest s of the goal tree. Between them lies the part of
+  /// p_{k-1} where no section has been found.
+  double startReach() const { return reach_[0]; }
+  double goalReach() const { return reach_[1]; }
+  /// Iterations since the last reset.
+  std::size_t iterations() const { return iterations_; }
 
  private:
   enum class Extension { Trapped, Advanced, Reached };
@@ -61,6 +68,8 @@ class PathRestriction {
   std::size_t count_{0};
   std::shared_ptr<ompl::NearestNeighbors<std::size_t>> trees_[2];
   double range_{0.0};
+  double reach_[2]{0.0, 1.0};
+  std::size_t iterations_{0};
   int grow_{0};                         // the tree that extends next
   std::size_t meetA_{0}, meetB_{0};     // the two nodes that met (start tree, goal tree)
   const ompl::base::State* query_{nullptr};

@@ -171,10 +171,11 @@ void QMP::Impl::reportLevels(const QMP& planner) const {
     const LevelStats s = levels_[k]->stats();
     OMPL_INFORM(
         "%s: %s: %zu vertices, %zu edges, %zu samples (%zu invalid), %zu edges rejected, "
-        "%zu lifts (%zu connected), %zu restriction iterations (%zu connected)",
+        "%zu lifts (%zu connected), %zu restriction iterations (%zu connected; trees reach "
+        "s = %.2f and %.2f)",
         planner.getName().c_str(), levelName(k).c_str(), s.vertices, s.edges, s.samples,
         s.invalidSamples, s.rejectedEdges, s.lifts, s.liftsConnected, s.restrictionIterations,
-        s.restrictionConnected);
+        s.restrictionConnected, s.restrictionStartReach, s.restrictionGoalReach);
   }
 }
 
@@ -314,6 +315,9 @@ QMP::QMP(std::vector<ob::SpaceInformationPtr> levels, const std::string& name)
   p.declareParam<double>(
       "restriction_tube", [this](double v) { settings_.restrictionTube = v; },
       [this] { return settings_.restrictionTube; });
+  p.declareParam<unsigned>(
+      "restriction_widen", [this](unsigned v) { settings_.restrictionWiden = v; },
+      [this] { return settings_.restrictionWiden; });
   p.declareParam<double>(
       "path_bias_floor", [this](double v) { settings_.pathBiasFloor = std::clamp(v, 0.0, 1.0); },
       [this] { return settings_.pathBiasFloor; });

@@ -77,6 +77,12 @@ struct QMPSettings {
   /// units (negative: 6 epsilon, so 0.06 for free-floating robots and 0.6
   /// rad for fixed-base arms with the paper's epsilon).
   double restrictionTube{-1.0};
+  /// The tube doubles after this many iterations over one p_{k-1} without
+  /// a section (0: never), so a spurious p_{k-1} widens into a plain
+  /// RRT-Connect of M_k around it. On the KUKA windshield (primitive
+  /// copy, 20 s limit) 2000 solved 6 of 6 seeds, median 1.7 s; 0 solved
+  /// 5 of 6, median 8.4 s.
+  unsigned restrictionWiden{2000};
   /// Growth calls of a solved level between two updates of its shortest
   /// path p_k (an improved p_k is lifted to the level above).
   unsigned pathRefreshInterval{64};
@@ -98,6 +104,8 @@ struct LevelStats {
   std::size_t liftsConnected{0};  ///< of which connected start and goal
   std::size_t restrictionIterations{0};  ///< RRT-Connect iterations over p_{k-1}
   std::size_t restrictionConnected{0};   ///< of which connected start and goal
+  /// Path parameters reached by the restriction's start and goal trees.
+  double restrictionStartReach{0.0}, restrictionGoalReach{1.0};
   bool solved{false};
 };
 
