@@ -47,6 +47,13 @@ set_target_properties(qmp_cli PROPERTIES OUTPUT_NAME qmp)
 target_link_libraries(qmp_cli PRIVATE qmp CLI11::CLI11)
 include(cmake/Viewer.cmake)
 
+# Benchmarks (bench/), built only where Google Benchmark is installed
+# (Debian: libbenchmark-dev); they are not tests.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_subdirectory(bench)
+endif()
+
 if(QMP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
