@@ -67,10 +67,12 @@ struct QMPSettings {
   bool connectWithinComponent{true};
   /// Beyond the paper: the share of a level's growth calls spent on one
   /// RRT-Connect iteration in the restriction of M_k over the lower
-  /// shortest path p_{k-1} (0: the paper, which only samples it). 0.8
-  /// measured best on the double L-shape (20 seeds, median 0.12 s against
-  /// 0.39 s at 0.5 and about 1.6 s without; benchmarks/README.md).
-  double restrictionShare{0.8};
+  /// shortest path p_{k-1} (0: the paper, which only samples it).
+  /// Measured with 20 s limits: on the double L-shape (20 seeds) 0.95
+  /// solved 20/20, median 0.09 s, and 0.8 19/20, median 0.11 s; on the
+  /// KUKA windshield and Baxter primitives (8 and 6 seeds) 0.95 halved
+  /// the median of 0.8 (1.2 s against 1.9 s; 0.56 s against 1.4 s).
+  double restrictionShare{0.95};
   /// Extension step of that search, as a fraction of M_k's maximum extent.
   double restrictionRange{0.05};
   /// Thickening of the restriction's base samples, in the lower space's
