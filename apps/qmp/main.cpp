@@ -5,8 +5,9 @@
 //                    [--package-path DIR ...]
 //   qmp levels PROBLEM [--package-path DIR ...]
 //   qmp bench PROBLEM [--planners P1,P2,...] [--runs N] [--time-limit S] [--seed N]
-//                     [--log FILE.log] [--json FILE.json] [--simplify] [--quiet]
-//                     [--param KEY=VALUE ...]
+//                     [--log FILE.log] [--json FILE.json] [--db FILE.db]
+//                     [--plot FILE.svg] [--simplify] [--quiet] [--param KEY=VALUE ...]
+//   qmp view RESULT.json [-o view.html] [--problem PROBLEM]
 //
 // Exit codes: 0 solved and certified (bench: finished), 1 not solved,
 // 2 bad arguments or bad input, 3 an internal error.
