@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# The ablation of benchmarks/README.md: QMP on the double L-shape (and a
+# few variants on the primitive KUKA windshield) with one choice changed
+# at a time, each variant one
+# `qmp bench` run, its table, OMPL log and JSON in
+# benchmarks/results/ablation/<variant>.*; a summary goes to stdout.
+#
+# Usage: benchmarks/ablation.sh [--runs N] [--time-limit S] [--qmp PATH]
+#   --runs N        runs per variant (default 10)
+#   --time-limit S  seconds per run (default 30)
+#   --qmp PATH      the qmp executable (default: build/qmp)
+set -euo pipefail
+
+root="$(cd "$(dirname "$0")/.." && pwd)"
+runs=10
+time_limit=30
+qmp="$root/build/qmp"
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --runs) runs="$2"; shift 2 ;;
+    --time-limit) time_limit="$2"; shift 2 ;;
+    --qmp) qmp="$2"; shift 2 ;;
+    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    *) echo "ablation.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+[ -x "$qmp" ] || { echo "ablation.sh: no qmp executable at $qmp (build it first)" >&2; exit 1; }
+
+dl=benchmarks/double_l/double_l.yaml
+kuka=benchmarks/kuka/kuka_primitive.yaml
+# name | problem file | parameters
+variants=(
+  "default|$dl|"
+  "no-path-bias|$dl|path_bias=0"
+  "no-thickening|$dl|epsilon=0"
+  "no-inflation|benchmarks/double_l/double_l_no_inflation.yaml|"
+  "graph-metric-graph-connect|$dl|connect=graph"
+  "plain-metric-straight-connect|$dl|metric=plain"
+  "no-lifting|$dl|lift_path=0"
+  "no-restriction-search|$dl|restriction_share=0"
+  "sparse-roadmap|$dl|connect_within_component=0"
+  "paper|$dl|restriction_share=0 lift_path=0 connect=graph"
+  "auto-levels|benchmarks/double_l/double_l_auto.yaml|"
+  "kuka-default|$kuka|"
+  "kuka-no-widening|$kuka|restriction_widen=0"
+  "kuka-no-restriction-search|$kuka|restriction_share=0"
+  "kuka-paper|$kuka|restriction_share=0 lift_path=0 connect=graph"
+)
+
+cd "$root"
+out=benchmarks/results/ablation
+mkdir -p "$out"
+printf '%-32s %7s %16s\n' variant solved "median time [s]"
+for v in "${variants[@]}"; do
+  IFS='|' read -r name file params <<<"$v"
+  args=()
+  for p in $params; do args+=(--param "$p"); done
+  "$qmp" bench "$file" --planners qmp --runs "$runs" --time-limit "$time_limit" --seed 1 \
+    --log "$out/$name.log" --json "$out/$name.json" --db '' --plot '' --quiet \
+    ${args[@]+"${args[@]}"} >"$out/$name.txt"
+  # The table's qmp row: planner runs solved median-time median-length.
+  read -r _ r s t _ < <(grep '^qmp ' "$out/$name.txt")
+  printf '%-32s %7s %16s\n' "$name" "$s/$r" "$t"
+done
