@@ -98,10 +98,11 @@ TriangleMesh loadMesh(const std::string& path, const Eigen::Vector3d& scale) {
   }
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
-                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+  // No aiProcess_SortByPType: collect() drops points and lines itself, and
+  // that step fails a file with no triangles ("No meshes remaining") before
+  // checkUsable can say so.
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw InputError("mesh '" + path + "': cannot be read: " + oneLine(importer.GetErrorString()));
   }

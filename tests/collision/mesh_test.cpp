@@ -131,6 +131,34 @@ TEST(LoadMesh, AcceptsAFlatMeshSinceSomeTrianglesKeepTheirArea) {
   EXPECT_EQ(mesh.triangles.size(), 12u);
 }
 
+TEST(LoadMesh, SaysThatAnObjWithOnlyVerticesAndALineHasNoTriangles) {
+  const std::string path = dataPath("no_triangles.obj");
+  const std::string message = inputErrorOf([&] { loadMesh(path); });
+  EXPECT_EQ(message, "mesh '" + path + "': the file contains no triangles");
+}
+
+TEST(LoadMesh, SaysThatAnStlSolidWithoutFacetsHasNoTriangles) {
+  const std::string path =
+      writeTemp("qmp_mesh_test_no_facets.stl", "solid empty\nendsolid empty\n");
+  const std::string message = inputErrorOf([&] { loadMesh(path); });
+  EXPECT_EQ(message, "mesh '" + path + "': the file contains no triangles");
+}
+
+TEST(LoadMesh, NamesAnEmptyFile) {
+  const std::string path = writeTemp("qmp_mesh_test_empty.stl", "");
+  const std::string message = inputErrorOf([&] { loadMesh(path); });
+  EXPECT_NE(message.find("mesh '" + path + "': cannot be read"), std::string::npos) << message;
+  EXPECT_NE(message.find("empty"), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+}
+
+TEST(LoadMesh, ReportsAssimpsErrorForAMalformedStl) {
+  const std::string path = writeTemp("qmp_mesh_test_malformed.stl", "this is not a mesh\n");
+  const std::string message = inputErrorOf([&] { loadMesh(path); });
+  EXPECT_NE(message.find("mesh '" + path + "': cannot be read: "), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+}
+
 TEST(MeshCache, LoadsEachFileAndScaleOnce) {
   MeshCache cache;
   const auto a = cache.load(dataPath("cube.stl"), Eigen::Vector3d::Ones());
