@@ -42,6 +42,22 @@ std::string fileOf(const ProblemSpec& spec) {
   throw InputError(fileOf(spec) + ": " + field + ": " + what);
 }
 
+/// Runs `load`; an InputError it throws (from a file that `field` names,
+/// such as a URDF or a mesh) is rethrown as one line that starts with the
+/// problem file and `field`, and names `file` if the message does not yet.
+template <class Load>
+auto inField(const ProblemSpec& spec, const std::string& field, const std::string& file,
+             Load&& load) -> decltype(load()) {
+  try {
+    return load();
+  } catch (const InputError& e) {
+    std::string what = e.what();
+    if (what.rfind(fileOf(spec) + ":", 0) == 0) throw;
+    if (!file.empty() && what.find(file) == std::string::npos) what = file + ": " + what;
+    fail(spec, field, what);
+  }
+}
+
 robot::PackagePath packagePath(const ProblemSpec& spec, const BuildOptions& options) {
   robot::PackagePath p;
   for (const auto& d : spec.robot.packagePath) p.add(d);
@@ -93,11 +109,16 @@ std::shared_ptr<const collision::World> buildWorld(const ProblemSpec& spec,
     g.size = s.size;
     g.meshPath = s.meshPath;
     g.scale = s.scale;
-    builder.add(name, g, s.pose.isometry());
+    const std::string field = spec.fromCfg ? "world"
+                                           : "world[" + std::to_string(index) + "]" +
+                                                 (s.kind == ShapeSpec::Kind::Mesh ? ".mesh" : "");
+    inField(spec, field, "", [&] { builder.add(name, g, s.pose.isometry()); });
     ++index;
   }
   if (!spec.worldUrdf.empty()) {
-    const robot::Model w = robot::loadUrdf(spec.worldUrdf, packages, robot::BaseType::Fixed);
+    const robot::Model w = inField(spec, "world_urdf", spec.worldUrdf, [&] {
+      return robot::loadUrdf(spec.worldUrdf, packages, robot::BaseType::Fixed);
+    });
     robot::Data data(w);
     std::vector<double> q(std::max<std::size_t>(1, w.dofCount()), 0.0);
     for (std::size_t d = 0; d < w.dofCount(); ++d) {
@@ -108,8 +129,10 @@ std::shared_ptr<const collision::World> buildWorld(const ProblemSpec& spec,
     for (std::size_t l = 0; l < w.links.size(); ++l) {
       int k = 0;
       for (const auto& g : w.links[l].collision) {
-        builder.add(w.links[l].name + (k > 0 ? "#" + std::to_string(k) : ""), g,
-                    data.linkPose[l] * g.origin);
+        inField(spec, "world_urdf", spec.worldUrdf, [&] {
+          builder.add(w.links[l].name + (k > 0 ? "#" + std::to_string(k) : ""), g,
+                      data.linkPose[l] * g.origin);
+        });
         ++k;
       }
     }
@@ -238,18 +261,25 @@ Problem buildProblem(const ProblemSpec& spec, const BuildOptions& options) {
   problem.plannerParameters = spec.planner.parameters;
 
   const robot::PackagePath packages = packagePath(spec, options);
-  auto model = std::make_shared<const robot::Model>(
-      spec.fromCfg ? rigidMeshModel(spec)
-                   : robot::loadUrdf(spec.robot.urdf, packages, spec.robot.base));
+  const std::string robotField = spec.fromCfg ? "robot" : "robot.urdf";
+  const std::string robotFile = spec.fromCfg ? spec.robotMesh : spec.robot.urdf;
+  auto model = inField(spec, robotField, robotFile, [&] {
+    return std::make_shared<const robot::Model>(
+        spec.fromCfg ? rigidMeshModel(spec)
+                     : robot::loadUrdf(spec.robot.urdf, packages, spec.robot.base));
+  });
   for (const auto& w : model->warnings) problem.notices.push_back(w);
   auto meshes = std::make_shared<collision::MeshCache>();
   collision::ShapeFactory factory(meshes);
-  auto geometry = std::make_shared<const collision::RobotGeometry>(*model, factory);
+  auto geometry = inField(spec, robotField, robotFile, [&] {
+    return std::make_shared<const collision::RobotGeometry>(*model, factory);
+  });
   auto world = buildWorld(spec, packages, meshes);
 
   collision::RobotCollisionChecker::LinkPairs disabled;
   if (!spec.robot.srdf.empty()) {
-    const robot::Srdf srdf = robot::loadSrdf(spec.robot.srdf, *model);
+    const robot::Srdf srdf = inField(spec, "robot.srdf", spec.robot.srdf,
+                                     [&] { return robot::loadSrdf(spec.robot.srdf, *model); });
     for (const auto& w : srdf.warnings) problem.notices.push_back(w);
     disabled = srdf.disabledCollisions;
   }
@@ -281,8 +311,9 @@ Problem buildProblem(const ProblemSpec& spec, const BuildOptions& options) {
         if (f.kind == SpaceFactor::Kind::SE3) base = robot::BaseType::Floating;
         if (f.kind == SpaceFactor::Kind::SE2) base = robot::BaseType::Planar;
       }
-      ownModels[k] =
-          std::make_shared<const robot::Model>(robot::loadUrdf(level.urdf, packages, base));
+      ownModels[k] = inField(spec, "levels[" + std::to_string(k) + "].urdf", level.urdf, [&] {
+        return std::make_shared<const robot::Model>(robot::loadUrdf(level.urdf, packages, base));
+      });
     }
     dofsPerLevel[k] = levelDofs(spec, level, k, *model, ownModels[k].get());
     if (k > 0) {
@@ -323,6 +354,15 @@ Problem buildProblem(const ProblemSpec& spec, const BuildOptions& options) {
     }
     const std::string field = "levels[" + std::to_string(k) + "]";
     if (sphere) {
+      const std::string& root = model->links[0].name;
+      if (!level.link.empty() && level.link != root) {
+        const std::string linkField = field + (level.disk ? ".disk.link" : ".sphere.link");
+        if (model->linkIndex(level.link) < 0)
+          fail(spec, linkField, "unknown link '" + level.link + "'");
+        fail(spec, linkField,
+             "the sphere must be centred at the base origin, on the root link '" + root +
+                 "' (the quotient map keeps only the base position)");
+      }
       const double inscribed = detail::inscribedRadius(*model, *geometry);
       double radius = level.radius.value_or(inscribed);
       if (radius <= 0.0) {
@@ -363,7 +403,9 @@ Problem buildProblem(const ProblemSpec& spec, const BuildOptions& options) {
     std::vector<int> modelDofs(r.layout.dofs.begin(), r.layout.dofs.end());
     const std::vector<bool> active = robot::linksDependingOnlyOn(m, modelDofs);
     if (ownModels[k]) {
-      auto ownGeometry = std::make_shared<const collision::RobotGeometry>(m, factory);
+      auto ownGeometry = inField(spec, field + ".urdf", level.urdf, [&] {
+        return std::make_shared<const collision::RobotGeometry>(m, factory);
+      });
       r.checker = std::make_shared<collision::RobotCollisionChecker>(ownModels[k], ownGeometry,
                                                                      world, active, disabled, true);
     } else {
@@ -384,6 +426,16 @@ Problem buildProblem(const ProblemSpec& spec, const BuildOptions& options) {
   for (std::size_t k = 0; k < levels.size(); ++k) {
     const robot::Model& m = ownModels[k] ? *ownModels[k] : *model;
     auto space = detail::makeLevelSpace(robots[k].layout, m, lower, upper);
+    if (levels[k].kind == LevelSpec::Kind::Urdf) {
+      int declared = 0;
+      for (const auto& f : levels[k].spaceFactors) declared += f.dimension;
+      if (declared != static_cast<int>(space->getDimension())) {
+        fail(spec, "levels[" + std::to_string(k) + "].space",
+             "declares " + levels[k].space + " (dimension " + std::to_string(declared) +
+                 "), but the level's robot moves in " + spaces::describeSpace(*space) +
+                 " (dimension " + std::to_string(space->getDimension()) + ")");
+      }
+    }
     auto si = std::make_shared<ob::SpaceInformation>(space);
     const double resolution = spec.planner.motionResolution.value_or(
         std::max(kMinResolution, std::min(robots[k].thinnest, worldThinnest)));
@@ -440,6 +492,18 @@ Problem buildProblem(const ProblemSpec& spec, const BuildOptions& options) {
       const auto& joint = model->joints[model->dofJoints[d]];
       auto it = st.joints.find(joint.name);
       v.push_back(it != st.joints.end() ? it->second : rest[d]);
+    }
+    if (spec.robot.base != robot::BaseType::Fixed) {
+      const int axes = spec.robot.base == robot::BaseType::Planar ? 2 : 3;
+      for (int i = 0; i < axes; ++i) {
+        const double x = st.base.xyz[i];
+        if (x < lower[i] - 1e-9 || x > upper[i] + 1e-9) {
+          std::ostringstream msg;
+          msg << "xyz"[i] << " = " << x << " is outside the base bounds [" << lower[i] << ", "
+              << upper[i] << "] (robot.bounds)";
+          fail(spec, which + ".base", msg.str());
+        }
+      }
     }
     ob::ScopedState<> s(fullSi->getStateSpace());
     s = v;

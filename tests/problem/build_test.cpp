@@ -3,6 +3,10 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -154,4 +158,157 @@ TEST(BuildProblem, BaxterGetsTheTwoArmTreeLevels) {
   for (std::size_t k = 0; k < p.levels.size(); ++k) spaces.push_back(spaceOf(p, k));
   EXPECT_EQ(spaces, (std::vector<std::string>{"R5", "R7", "R12", "R14", "R15"}));
   fs::remove_all(dir);
+}
+
+// The errors of issue 3, section 8, as the problem layer reports them: each
+// one line that starts with the problem file and names the field.
+namespace {
+
+const std::string kErrors = std::string(QMP_SOURCE_DIR) + "/tests/problem/data/errors/";
+
+/// A valid problem of the 2R arm of data/errors/arm.urdf beside a post at
+/// y = 1.5, with `edit` applied (each pair replaces its first text).
+std::string armProblem(const std::vector<std::pair<std::string, std::string>>& edits = {}) {
+  std::string text = "robot: {urdf: " + kErrors +
+                     "arm.urdf}\n"
+                     "world:\n  - {name: post, box: [0.2, 0.2, 1], pose: {xyz: [0, 1.5, 0]}}\n"
+                     "start: {joints: {shoulder: 0, elbow: 0}}\n"
+                     "goal: {joints: {shoulder: 1, elbow: 0.5}}\n";
+  for (const auto& [from, to] : edits) {
+    const auto at = text.find(from);
+    if (at == std::string::npos) throw std::runtime_error("no '" + from + "' in the arm problem");
+    text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
+/// Writes `text` as NAME.yaml in this test's own folder and returns the
+/// message of the InputError that building it throws ("" if none).
+std::string buildError(const std::string& text, const std::string& name = "arm") {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir =
+      fs::temp_directory_path() / ("qmp_build_errors_" + std::string(info->name()));
+  fs::create_directories(dir);
+  const fs::path path = dir / (name + ".yaml");
+  std::ofstream(path) << text;
+  const std::string e = errorOf(path.string());
+  fs::remove_all(dir);
+  return e;
+}
+
+/// One line that starts with "FILE.yaml: FIELD: " and contains every part.
+void expectMessage(const std::string& e, const std::string& fileAndField,
+                   const std::vector<std::string>& parts) {
+  EXPECT_EQ(e.rfind(fileAndField, 0), 0u) << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  for (const auto& part : parts) EXPECT_NE(e.find(part), std::string::npos) << part << " in " << e;
+}
+
+}  // namespace
+
+TEST(BuildProblemErrors, TheArmProblemItselfBuilds) { EXPECT_EQ(buildError(armProblem()), ""); }
+
+TEST(BuildProblemErrors, AnUnknownStartJointIsNamed) {
+  expectMessage(buildError(armProblem({{"elbow: 0}", "wrist: 0}"}})),
+                "arm.yaml: start.joints: ", {"unknown joint 'wrist'"});
+}
+
+TEST(BuildProblemErrors, AnUnknownJointOfALevelIsNamed) {
+  expectMessage(
+      buildError(armProblem({{"world:", "levels: [{joints: [shoulder, wrist]}, full]\nworld:"}})),
+      "arm.yaml: levels[0]: ", {"no joint named 'wrist'"});
+}
+
+TEST(BuildProblemErrors, AGoalJointOutsideItsLimitsNamesTheJointAndTheLimits) {
+  expectMessage(buildError(armProblem({{"elbow: 0.5", "elbow: -3.5"}})),
+                "arm.yaml: goal.joints: ", {"joint 'elbow' = -3.5 is outside its limits [-3, 3]"});
+}
+
+TEST(BuildProblemErrors, AFloatingBaseOutsideTheBoundsNamesTheAxisAndTheBounds) {
+  const std::string text = "robot: {urdf: " + kErrors +
+                           "arm.urdf, base: floating, bounds: {min: [-3, -3, -3], max: [3, 3, "
+                           "3]}}\nstart: {base: {xyz: [0, 0, 2]}}\n"
+                           "goal: {base: {xyz: [1, 0, 5]}}\n";
+  expectMessage(buildError(text), "arm.yaml: goal.base: ",
+                {"z = 5 is outside the base bounds [-3, 3] (robot.bounds)"});
+}
+
+TEST(BuildProblemErrors, AStartInCollisionNamesTheLinkAndTheObstacle) {
+  expectMessage(buildError(armProblem({{"shoulder: 0,", "shoulder: 1.5707963,"}})),
+                "arm.yaml: start: ", {"in collision: link 'lower' touches obstacle 'post'"});
+}
+
+TEST(BuildProblemErrors, AGoalInSelfCollisionNamesBothLinks) {
+  expectMessage(buildError(armProblem({{"elbow: 0.5", "elbow: 3"}})),
+                "arm.yaml: goal: ", {"in collision: link 'base' touches link 'lower'"});
+}
+
+TEST(BuildProblemErrors, AMalformedUrdfNamesTheFieldTheUrdfAndItsLine) {
+  expectMessage(buildError(armProblem({{"arm.urdf", "malformed.urdf"}})),
+                "arm.yaml: robot.urdf: ", {kErrors + "malformed.urdf (line 3)", "malformed XML"});
+}
+
+TEST(BuildProblemErrors, AMalformedWorldUrdfNamesItsField) {
+  expectMessage(
+      buildError(armProblem({{"world:", "world_urdf: " + kErrors + "malformed.urdf\nworld:"}})),
+      "arm.yaml: world_urdf: ", {kErrors + "malformed.urdf", "malformed XML"});
+}
+
+TEST(BuildProblemErrors, AMalformedWorldMeshNamesTheFieldTheObstacleAndTheMesh) {
+  expectMessage(buildError(armProblem({{"{name: post, box: [0.2, 0.2, 1]",
+                                        "{name: shelf, mesh: " + kErrors + "malformed.stl"}})),
+                "arm.yaml: world[0].mesh: ",
+                {"obstacle 'shelf'", kErrors + "malformed.stl", "cannot be read"});
+}
+
+TEST(BuildProblemErrors, AWorldMeshWithoutTrianglesSaysSo) {
+  expectMessage(buildError(armProblem({{"{name: post, box: [0.2, 0.2, 1]",
+                                        "{name: shelf, mesh: " + kErrors + "no_facets.stl"}})),
+                "arm.yaml: world[0].mesh: ",
+                {"obstacle 'shelf'", kErrors + "no_facets.stl", "the file contains no triangles"});
+}
+
+TEST(BuildProblemErrors, ADegenerateWorldMeshSaysSo) {
+  expectMessage(buildError(armProblem({{"{name: post, box: [0.2, 0.2, 1]",
+                                        "{name: shelf, mesh: " + kErrors + "degenerate.obj"}})),
+                "arm.yaml: world[0].mesh: ",
+                {"obstacle 'shelf'", kErrors + "degenerate.obj", "the mesh is degenerate"});
+}
+
+TEST(BuildProblemErrors, ADegenerateRobotMeshNamesTheUrdfAndTheLink) {
+  const std::string text = "robot: {urdf: " + kErrors +
+                           "degenerate_link.urdf}\nstart: {joints: {j: 0}}\n"
+                           "goal: {joints: {j: 1}}\n";
+  expectMessage(buildError(text), "arm.yaml: robot.urdf: ",
+                {kErrors + "degenerate_link.urdf", "link 'base'", "the mesh is degenerate"});
+}
+
+TEST(BuildProblemErrors, AnSrdfThatNamesAnUnknownLinkIsNamed) {
+  expectMessage(
+      buildError(armProblem({{"arm.urdf}", "arm.urdf, srdf: " + kErrors + "ghost.srdf}"}})),
+      "arm.yaml: robot.srdf: ", {kErrors + "ghost.srdf", "link 'ghost'"});
+}
+
+TEST(BuildProblemErrors, ASphereOnAnUnknownOrNonRootLinkIsNamed) {
+  const std::string floating = "robot: {urdf: " + kErrors +
+                               "arm.urdf, base: floating, bounds: {min: [-3, -3, -3], max: [3, "
+                               "3, 3]}}\nlevels: [{sphere: {radius: 0.05, link: LINK}}, full]\n"
+                               "start: {base: {xyz: [0, 0, 2]}}\ngoal: {base: {xyz: [1, 0, 2]}}\n";
+  auto withLink = [&](const std::string& link) {
+    std::string text = floating;
+    text.replace(text.find("LINK"), 4, link);
+    return text;
+  };
+  expectMessage(buildError(withLink("nolink")),
+                "arm.yaml: levels[0].sphere.link: ", {"unknown link 'nolink'"});
+  expectMessage(buildError(withLink("lower")),
+                "arm.yaml: levels[0].sphere.link: ", {"on the root link 'base'"});
+  EXPECT_EQ(buildError(withLink("base")), "");
+}
+
+TEST(BuildProblemErrors, ALevelWhoseDeclaredSpaceIsNotItsRobotsIsRejected) {
+  expectMessage(buildError(armProblem({{"world:", "levels:\n  - {urdf: " + kErrors +
+                                                      "arm.urdf, space: SE3}\n  - full\nworld:"}})),
+                "arm.yaml: levels[0].space: ",
+                {"declares SE3 (dimension 6), but the level's robot moves in R2 (dimension 2)"});
 }

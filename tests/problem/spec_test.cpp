@@ -296,6 +296,15 @@ TEST(ProblemYamlErrors, MalformedYamlReportsLineAndColumn) {
   EXPECT_TRUE(onLine3or4) << e;
 }
 
+TEST(ProblemYamlErrors, AnEmptyFileOrATopLevelListIsNamed) {
+  const std::string empty = yamlError(writeProblem(""));
+  expectOneLineNaming(empty, "problem.yaml");
+  EXPECT_HAS(empty, "the problem file is empty");
+  const std::string list = yamlError(writeProblem("- robot\n- start\n", "list.yaml"));
+  expectOneLineNaming(list, "list.yaml:1:1:");
+  EXPECT_HAS(list, "the top level: expected a map of keys");
+}
+
 TEST(ProblemYamlErrors, MissingStartIsNamed) {
   const std::string path = writeProblem(fixedRobot() + "goal: {joints: {a: 1}}\n");
   const std::string e = yamlError(path);
