@@ -329,3 +329,150 @@ TEST_F(Cli, BenchWithoutOmplDemosStopsBeforeTheRunsAndSaysToInstallIt) {
       qmp("bench builtin:planar-arm --planners rrtconnect --runs 1 --seed 1 --db ''");
   EXPECT_EQ(skipped.exitCode, 0) << skipped.out << skipped.err;
 }
+
+// The errors of issue 3, section 8, as a user meets them: each exits with 2
+// and prints one line, "qmp: error: FILE: FIELD: what", with nothing on
+// stdout and no crash.
+namespace {
+
+const std::string kErrorData = std::string(QMP_SOURCE_DIR) + "/tests/problem/data/errors/";
+
+/// The problem of a 2R arm (tests/problem/data/errors/arm.urdf) beside a
+/// post, which builds; each pair of `edits` replaces its first text.
+std::string armProblem(const std::vector<std::pair<std::string, std::string>>& edits = {}) {
+  std::string text = "robot: {urdf: " + kErrorData +
+                     "arm.urdf}\n"
+                     "world:\n  - {name: post, box: [0.2, 0.2, 1], pose: {xyz: [0, 1.5, 0]}}\n"
+                     "start: {joints: {shoulder: 0, elbow: 0}}\n"
+                     "goal: {joints: {shoulder: 1, elbow: 0.5}}\n";
+  for (const auto& [from, to] : edits) {
+    const auto at = text.find(from);
+    if (at == std::string::npos) throw std::runtime_error("no '" + from + "' in the arm problem");
+    text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
+class CliErrors : public Cli {
+ protected:
+  /// Writes `text` as `file` in the test's folder, runs `qmp SUBCOMMAND
+  /// file OPTIONS` and expects exit 2 with one line on stderr that starts
+  /// with "qmp: error: " + `start` and contains every one of `parts`.
+  void expectError(const std::string& file, const std::string& text, const std::string& start,
+                   const std::vector<std::string>& parts, const std::string& subcommand = "plan",
+                   const std::string& options = "--quiet --time-limit 1") const {
+    std::ofstream(path(file)) << text;
+    const CliRun r = qmp(subcommand + " " + file + " " + options);
+    EXPECT_EQ(r.exitCode, 2) << r.out << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_TRUE(isOneLine(r.err)) << r.err;
+    EXPECT_EQ(r.err.rfind("qmp: error: " + start, 0), 0u) << r.err;
+    for (const std::string& part : parts)
+      EXPECT_NE(r.err.find(part), std::string::npos) << part << " in " << r.err;
+  }
+};
+
+}  // namespace
+
+TEST_F(CliErrors, TheArmProblemItselfPlans) {
+  std::ofstream(path("arm.yaml")) << armProblem();
+  const CliRun r = qmp("plan arm.yaml --quiet --planner rrtconnect --seed 1");
+  EXPECT_EQ(r.exitCode, 0) << r.out << r.err;
+}
+
+TEST_F(CliErrors, AMissingUrdfOrMeshNamesTheFieldAndThePath) {
+  expectError("urdf.yaml", armProblem({{kErrorData + "arm.urdf", "gone.urdf"}}),
+              "urdf.yaml:1:15: robot.urdf: file not found: ", {path("gone.urdf")});
+  expectError("mesh.yaml",
+              armProblem({{"{name: post, box: [0.2, 0.2, 1]", "{name: shelf, mesh: gone.stl"}}),
+              "mesh.yaml:", {"world[0].mesh: file not found: ", path("gone.stl")});
+}
+
+TEST_F(CliErrors, MalformedYamlNamesTheLine) {
+  expectError("bad.yaml", "robot: {urdf: " + kErrorData + "arm.urdf}\nstart: [1, 2\ngoal: {}\n",
+              "bad.yaml:", {"malformed YAML"});
+}
+
+TEST_F(CliErrors, AMalformedUrdfNamesTheFieldTheUrdfAndItsLine) {
+  expectError("urdf.yaml", armProblem({{"arm.urdf", "malformed.urdf"}}),
+              "urdf.yaml: robot.urdf: ", {kErrorData + "malformed.urdf (line 3)", "malformed XML"});
+}
+
+TEST_F(CliErrors, AMalformedMeshNamesTheFieldTheObstacleAndTheMesh) {
+  expectError(
+      "mesh.yaml",
+      armProblem({{"{name: post, box: [0.2, 0.2, 1]",
+                   "{name: shelf, mesh: " + kErrorData + "malformed.stl"}}),
+      "mesh.yaml: world[0].mesh: ", {"obstacle 'shelf'", "malformed.stl': cannot be read: "});
+}
+
+TEST_F(CliErrors, AnEmptyOrDegenerateMeshSaysWhich) {
+  std::ofstream(path("empty.stl")).flush();
+  expectError("empty.yaml",
+              armProblem({{"{name: post, box: [0.2, 0.2, 1]", "{name: shelf, mesh: empty.stl"}}),
+              "empty.yaml: world[0].mesh: ", {"obstacle 'shelf'", "empty.stl': cannot be read"});
+  expectError("facets.yaml",
+              armProblem({{"{name: post, box: [0.2, 0.2, 1]",
+                           "{name: shelf, mesh: " + kErrorData + "no_facets.stl"}}),
+              "facets.yaml: world[0].mesh: ", {"the file contains no triangles"});
+  expectError("flat.yaml",
+              armProblem({{"{name: post, box: [0.2, 0.2, 1]",
+                           "{name: shelf, mesh: " + kErrorData + "degenerate.obj"}}),
+              "flat.yaml: world[0].mesh: ", {"the mesh is degenerate"});
+  expectError("link.yaml",
+              "robot: {urdf: " + kErrorData +
+                  "degenerate_link.urdf}\nstart: {joints: {j: 0}}\ngoal: {joints: {j: 1}}\n",
+              "link.yaml: robot.urdf: ", {"link 'base'", "the mesh is degenerate"});
+}
+
+TEST_F(CliErrors, AnUnknownJointLinkOrKeyIsNamed) {
+  expectError("joint.yaml", armProblem({{"elbow: 0}", "wrist: 0}"}}),
+              "joint.yaml: start.joints: ", {"unknown joint 'wrist'"});
+  expectError("srdf.yaml", armProblem({{"arm.urdf}", "arm.urdf, srdf: ghost.srdf}"}}),
+              "srdf.yaml:", {"robot.srdf: file not found: "});
+  expectError("link.yaml",
+              armProblem({{"arm.urdf}", "arm.urdf, srdf: " + kErrorData + "ghost.srdf}"}}),
+              "link.yaml: robot.srdf: ", {"link 'ghost'"});
+  expectError("sphere.yaml",
+              "robot: {urdf: " + kErrorData +
+                  "arm.urdf, base: floating}\nlevels: [{sphere: {link: nolink}}, full]\n"
+                  "start: {base: {xyz: [0, 0, 2]}}\ngoal: {base: {xyz: [1, 0, 2]}}\n",
+              "sphere.yaml: levels[0].sphere.link: ", {"unknown link 'nolink'"});
+  expectError("key.yaml", armProblem({{"world:", "planer: {name: qmp}\nworld:"}}),
+              "key.yaml:2:1: ", {"unknown key 'planer' at the top level"});
+}
+
+TEST_F(CliErrors, AStartOrGoalOutOfBoundsNamesTheJointOrAxis) {
+  expectError("limits.yaml", armProblem({{"elbow: 0.5", "elbow: -3.5"}}),
+              "limits.yaml: goal.joints: ", {"joint 'elbow' = -3.5 is outside its limits [-3, 3]"});
+  expectError("base.yaml",
+              "robot: {urdf: " + kErrorData +
+                  "arm.urdf, base: floating, bounds: {min: [-3, -3, -3], max: [3, 3, 3]}}\n"
+                  "start: {base: {xyz: [0, -4, 2]}}\ngoal: {base: {xyz: [1, 0, 2]}}\n",
+              "base.yaml: start.base: ", {"y = -4 is outside the base bounds [-3, 3]"});
+}
+
+TEST_F(CliErrors, AStartOrGoalInCollisionSaysWhichLinksCollideWithWhat) {
+  expectError("start.yaml", armProblem({{"shoulder: 0,", "shoulder: 1.5707963,"}}),
+              "start.yaml: start: ", {"in collision: link 'lower' touches obstacle 'post'"});
+  expectError("goal.yaml", armProblem({{"elbow: 0.5", "elbow: 3"}}),
+              "goal.yaml: goal: ", {"in collision: link 'base' touches link 'lower'"});
+  // The other subcommands stop on the same line.
+  expectError("bench.yaml", armProblem({{"elbow: 0.5", "elbow: 3"}}),
+              "bench.yaml: goal: ", {"link 'base' touches link 'lower'"}, "bench",
+              "--runs 1 --quiet");
+  expectError("levels.yaml", armProblem({{"elbow: 0.5", "elbow: 3"}}),
+              "levels.yaml: goal: ", {"link 'base' touches link 'lower'"}, "levels", "");
+}
+
+TEST_F(CliErrors, LevelsThatDoNotNestNameBothLevels) {
+  expectError("crossed.yaml",
+              armProblem({{"world:", "levels: [{joints: [elbow]}, {joints: [shoulder]}]\nworld:"}}),
+              "crossed.yaml: levels: ",
+              {"levels 1 and 2 do not nest: joint 'elbow' of level 1 is missing from level 2"});
+  expectError("space.yaml",
+              armProblem({{"world:", "levels:\n  - {urdf: " + kErrorData +
+                                         "arm.urdf, space: SE3}\n  - full\nworld:"}}),
+              "space.yaml: levels[0].space: ",
+              {"declares SE3 (dimension 6), but the level's robot moves in R2 (dimension 2)"});
+}
