@@ -205,7 +205,8 @@ void BM_BaxterPlanningShare(benchmark::State& state) {
     setup.setup();  // outside the timed solve, as the planners' setup is
 
     const Clock::time_point start = Clock::now();
-    const ob::PlannerStatus status = setup.solve(problem.timeLimit > 0.0 ? problem.timeLimit : 60.0);
+    const ob::PlannerStatus status =
+        setup.solve(problem.timeLimit > 0.0 ? problem.timeLimit : 60.0);
     const double solve = std::chrono::duration<double>(Clock::now() - start).count();
     state.SetIterationTime(solve);
 
@@ -234,8 +235,7 @@ int main(int argc, char** argv) {
   for (const std::string robot : {"panda", "baxter"}) {
     if (const std::string why = missingAssets(robot); !why.empty())
       std::cerr << "qmp_collision_bench: " << robot << ": " << why << '\n';
-    benchmark::RegisterBenchmark(("BM_ValidityChecks/" + robot).c_str(), BM_ValidityChecks,
-                                 robot);
+    benchmark::RegisterBenchmark(("BM_ValidityChecks/" + robot).c_str(), BM_ValidityChecks, robot);
   }
   benchmark::RegisterBenchmark("BM_BaxterPlanningShare", BM_BaxterPlanningShare)
       ->DenseRange(1, 5)
