@@ -58,7 +58,11 @@ void Level::init(const ob::State* start, const ob::State* goal) {
 }
 
 double Level::density() const {
-  const auto n = static_cast<double>(graph_.vertexCount());
+  // An iteration of the restriction search counts as a sample of this
+  // level, so that it costs this level its turn in the queue as a growth
+  // does; otherwise a spurious lower path would starve the lower level
+  // that could replace it.
+  const auto n = static_cast<double>(graph_.vertexCount() + stats_.restrictionIterations);
   if (lower_ == nullptr) return n / std::max(si_->getSpaceMeasure(), kTiny);
   return n / (std::max(quotient_.fibreMeasure(), kTiny) *
               std::max(lower_->graph_.totalLength(), kTiny));
@@ -164,8 +168,16 @@ void Level::onNewLowerPath(const ob::PlannerTerminationCondition& ptc) {
 
 void Level::grow(const ob::PlannerTerminationCondition& ptc) {
   ++growsSincePath_;
-  if (restriction_ && restriction_->active() && lower_->solved_ &&
-      !lower_->pathVertices_.empty() && rng_.uniform01() < settings_.restrictionShare) {
+  // The share diminishes with the iterations spent over one p_{k-1}, as
+  // the paper's path bias does with its samples: a p_{k-1} without a
+  // section leaves the roadmap more and more of the level's turns.
+  const double share =
+      restriction_ && restriction_->active()
+          ? settings_.restrictionShare /
+                (1.0 + static_cast<double>(restriction_->iterations()) / settings_.restrictionDecay)
+          : 0.0;
+  if (share > 0.0 && lower_->solved_ && !lower_->pathVertices_.empty() &&
+      rng_.uniform01() < share) {
     growRestriction();
     return;
   }

@@ -36,7 +36,8 @@ class Level {
   /// first two vertices.
   void init(const ompl::base::State* start, const ompl::base::State* goal);
 
-  /// V_k = |G_k| / (mu(C_k) L_{k-1}), and |G_1| / mu(M_1) on level 1.
+  /// V_k = |G_k| / (mu(C_k) L_{k-1}), and |G_1| / mu(M_1) on level 1;
+  /// |G_k| counts the restriction search's iterations too.
   double density() const;
 
   /// One call of GrowPRM (level 1) or GrowQMP (level k > 1).

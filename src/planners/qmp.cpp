@@ -315,6 +315,10 @@ QMP::QMP(std::vector<ob::SpaceInformationPtr> levels, const std::string& name)
   p.declareParam<double>(
       "restriction_tube", [this](double v) { settings_.restrictionTube = v; },
       [this] { return settings_.restrictionTube; });
+  p.declareParam<double>(
+      "restriction_decay",
+      [this](double v) { settings_.restrictionDecay = std::max(1.0, v); },
+      [this] { return settings_.restrictionDecay; });
   p.declareParam<unsigned>(
       "restriction_widen", [this](unsigned v) { settings_.restrictionWiden = v; },
       [this] { return settings_.restrictionWiden; });

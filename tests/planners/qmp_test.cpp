@@ -176,6 +176,7 @@ TEST_F(QMPTest, TheRestrictionSearchAloneLiftsANonSpuriousLowerPath) {
   planner.setSeed(5);
   planner.settings().liftPath = false;
   ASSERT_TRUE(planner.params().setParam("restriction_share", "1"));
+  ASSERT_TRUE(planner.params().setParam("restriction_decay", "1e12"));  // no decay
   certifyWith(planner, levels.back(), [](const ob::State* s) { return hypercubeValid(s, 6); });
   planner.setProblemDefinition(problem(levels.back(), ones(6, 0.0), ones(6, 1.0)));
   planner.setup();

@@ -73,6 +73,12 @@ struct QMPSettings {
   /// KUKA windshield and Baxter primitives (8 and 6 seeds) 0.95 halved
   /// the median of 0.8 (1.2 s against 1.9 s; 0.56 s against 1.4 s).
   double restrictionShare{0.95};
+  /// The share is restrictionShare / (1 + n / restrictionDecay) after n
+  /// iterations over one p_{k-1}. With 20 s limits, 20000 solved the
+  /// double L 20/20 (median 0.12 s) and the KUKA primitive 8/8 (1.8 s);
+  /// 5000 slowed the KUKA to 7.5 s, and no decay left a double L seed
+  /// unsolved on a spurious sphere path.
+  double restrictionDecay{20000.0};
   /// Extension step of that search, as a fraction of M_k's maximum extent.
   double restrictionRange{0.05};
   /// Thickening of the restriction's base samples, in the lower space's
