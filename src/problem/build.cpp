@@ -155,6 +155,11 @@ std::vector<int> levelDofs(const ProblemSpec& spec, const LevelSpec& level, std:
       }
       case LevelSpec::Kind::Subset:
         if (!level.joints.empty()) return robot::dofsOfJoints(model, level.joints);
+        if (level.firstJoints == 0 && spec.robot.base == robot::BaseType::Fixed) {
+          fail(spec, field + ".joints",
+               "0 joints of a fixed-base robot leave nothing to plan; 'joints: 0' is the "
+               "base alone of a floating or planar robot");
+        }
         if (level.firstJoints < 0 || std::size_t(level.firstJoints) > model.dofCount()) {
           fail(spec, field + ".joints",
                "asks for " + std::to_string(level.firstJoints) + " joints, the robot has " +

@@ -389,7 +389,7 @@ LevelSpec readLevel(const Reader& r, const YAML::Node& node, const std::string& 
     const std::string field = m.field("joints");
     if (j.IsScalar()) {
       const long long n = r.integer(j, field);
-      if (n <= 0) r.fail(j, field + ": expected a positive number of joints, got " + j.Scalar());
+      if (n < 0) r.fail(j, field + ": expected a number of joints >= 0, got " + j.Scalar());
       level.firstJoints = static_cast<int>(std::min<long long>(n, 1 << 20));
     } else if (j.IsSequence() && j.size() > 0) {
       std::set<std::string> seen;

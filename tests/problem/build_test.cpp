@@ -312,3 +312,23 @@ TEST(BuildProblemErrors, ALevelWhoseDeclaredSpaceIsNotItsRobotsIsRejected) {
                 "arm.yaml: levels[0].space: ",
                 {"declares SE3 (dimension 6), but the level's robot moves in R2 (dimension 2)"});
 }
+
+TEST(BuildProblem, JointsZeroIsTheBaseAloneOfAFloatingRobot) {
+  const std::string snake = std::string(QMP_SOURCE_DIR) + "/benchmarks/snake/snake.yaml";
+  Variant v(snake, "  - urdf: snake_head.urdf\n    space: SE3\n", "  - joints: 0\n",
+            "base-alone");
+  const auto p = loadProblemFile(v.path());
+  ASSERT_EQ(p.levels.size(), 3u);
+  EXPECT_EQ(spaceOf(p, 0), "R3");
+  EXPECT_EQ(spaceOf(p, 1), "SE3");
+  EXPECT_EQ(p.levels[2].si->getStateSpace()->getDimension(), 10u);
+  EXPECT_EQ(p.levels[1].kind, qmp::problem::Level::Kind::Subset);
+}
+
+TEST(BuildProblem, JointsZeroOfAFixedBaseRobotIsAnErrorNamingTheField) {
+  const std::string kuka = std::string(QMP_SOURCE_DIR) + "/benchmarks/kuka/kuka_primitive.yaml";
+  Variant v(kuka, "  - joints: 5\n", "  - joints: 0\n", "zero-joints");
+  const std::string e = errorOf(v.path());
+  EXPECT_NE(e.find("levels[0].joints"), std::string::npos) << e;
+  EXPECT_NE(e.find("base alone"), std::string::npos) << e;
+}
