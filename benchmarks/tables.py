@@ -1,0 +1,34 @@
+#!/usr/bin/env python3
+"""Markdown tables from the JSON summaries that `qmp bench --json` writes.
+
+Usage: benchmarks/tables.py FILE.json [FILE.json ...]
+
+One table per file: for each planner, solved/runs, the median time (an
+unsolved run counts at the time limit, as `qmp bench` records it), the
+slowest run and the median path length over the solved runs.
+"""
+import json
+import sys
+
+
+def table(path):
+    with open(path) as f:
+        doc = json.load(f)
+    lines = [
+        f"{doc['problem']} ({doc['time_limit']:g} s limit, seed {doc['seed']}):",
+        "",
+        "| planner | solved | median time [s] | slowest [s] | median length |",
+        "|---|---|---|---|---|",
+    ]
+    for p in doc["planners"]:
+        length = p.get("median_path_length")
+        lines.append(
+            f"| {p['name']} | {p['solved']}/{p['runs']} | {p['median_time']:.3f} | "
+            f"{max(p['times']):.3f} | {'-' if length is None else f'{length:.2f}'} |")
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) < 2:
+        sys.exit(__doc__)
+    print("\n\n".join(table(p) for p in sys.argv[1:]))
