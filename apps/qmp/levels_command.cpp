@@ -9,44 +9,14 @@
 #include <string>
 
 #include <ompl/base/StateSpace.h>
-#include <ompl/base/StateSpaceTypes.h>
 
 #include "commands.h"
 #include "load_problem.h"
+#include "qmp/spaces/quotient_space.h"
 
 namespace qmp::cli {
 
 namespace ob = ompl::base;
-
-namespace {
-
-/// A space in the paper's notation: R3, SE3, SE3xR4, R7, ...
-std::string spaceName(const ob::StateSpace& space) {
-  switch (space.getType()) {
-    case ob::STATE_SPACE_REAL_VECTOR:
-      return "R" + std::to_string(space.getDimension());
-    case ob::STATE_SPACE_SO2:
-      return "SO2";
-    case ob::STATE_SPACE_SO3:
-      return "SO3";
-    case ob::STATE_SPACE_SE2:
-      return "SE2";
-    case ob::STATE_SPACE_SE3:
-      return "SE3";
-    default:
-      break;
-  }
-  if (space.isCompound()) {
-    const auto* compound = space.as<ob::CompoundStateSpace>();
-    std::string name;
-    for (unsigned i = 0; i < compound->getSubspaceCount(); ++i)
-      name += (i > 0 ? "x" : "") + spaceName(*compound->getSubspace(i));
-    return name;
-  }
-  return space.getName();  // a space of a built-in problem
-}
-
-}  // namespace
 
 int runLevels(const LevelsArgs& args) {
   LoadOptions options;
@@ -63,8 +33,8 @@ int runLevels(const LevelsArgs& args) {
     const ob::StateSpace& space = *level.si->getStateSpace();
     out << "  " << k + 1 << ". " << level.name << std::string(width - level.name.size(), ' ')
         << "  " << std::left << std::setw(7) << problem::kindName(level.kind) << "  "
-        << spaceName(space) << "  dimension " << space.getDimension() << "  motion resolution "
-        << level.resolution << "\n     " << level.description << '\n';
+        << spaces::describeSpace(space) << "  dimension " << space.getDimension()
+        << "  motion resolution " << level.resolution << "\n     " << level.description << '\n';
     if (k + 1 < problem.levels.size() && !level.nesting.empty())
       out << "     " << level.nesting << '\n';
     else if (k + 1 < problem.levels.size())
