@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "qmp/error.h"
+#include "qmp/markup.h"
 #include "qmp/problem/build.h"
 #include "view.h"
 #include "view_assets.h"
@@ -19,29 +20,6 @@ namespace fs = std::filesystem;
 using json = nlohmann::json;
 
 namespace {
-
-std::string htmlEscape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 /// JSON that cannot end the <script> element it sits in: "</" becomes the
 /// equivalent escape "<\/".
@@ -92,7 +70,7 @@ void writePage(const problem::Problem& problem, const json& result, const std::s
     title += " (" + result["planner"].get<std::string>() + ")";
   const std::string page =
       fillTemplate(viewerPageTemplate(), {"@QMP_TITLE@", "@QMP_DATA@", "@QMP_SCRIPT@"},
-                   {htmlEscape(title), scriptSafeJson(data), viewerScript()});
+                   {escapeMarkup(title), scriptSafeJson(data), viewerScript()});
 
   std::ofstream file(outHtml, std::ios::binary);
   if (!file || !(file << page << std::flush))
