@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "qmp/markup.h"
+
 namespace qmp::bench {
 
 namespace {
@@ -31,32 +33,6 @@ constexpr double kHeadroomDecades = 0.15;
 }  // namespace layout
 
 constexpr double kWhiskerIqr = 1.5;
-
-std::string escape(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 /// A number as a user reads it: 0.01, 2.5, 60, 1e+03.
 std::string label(double value) {
@@ -120,6 +96,16 @@ LogAxis makeAxis(const BenchResult& result, double top, double bottom) {
   return axis;
 }
 
+/// A line from (x1, y1) to (x2, y2) with `extra` attributes after its stroke.
+void drawLine(Svg& svg, double x1, double y1, double x2, double y2, const char* stroke = "#222",
+              const char* extra = "") {
+  svg << "<line x1=\"";
+  svg.px(x1) << "\" y1=\"";
+  svg.px(y1) << "\" x2=\"";
+  svg.px(x2) << "\" y2=\"";
+  svg.px(y2) << "\" stroke=\"" << stroke << '"' << extra << "/>\n";
+}
+
 void drawAxis(Svg& svg, const LogAxis& axis, double left, double right) {
   const int first = static_cast<int>(std::lround(std::log10(axis.lo)));
   const int last = static_cast<int>(std::floor(std::log10(axis.hi)));
@@ -128,29 +114,17 @@ void drawAxis(Svg& svg, const LogAxis& axis, double left, double right) {
   for (int k = first; k <= last; ++k) {
     const double decade = std::pow(10.0, k);
     const double y = axis.y(decade);
-    svg << "<line x1=\"";
-    svg.px(left) << "\" y1=\"";
-    svg.px(y) << "\" x2=\"";
-    svg.px(right) << "\" y2=\"";
-    svg.px(y) << "\" stroke=\"#ddd\"/>\n";
+    drawLine(svg, left, y, right, y, "#ddd");
     svg << "<text x=\"";
     svg.px(left - 6) << "\" y=\"";
     svg.px(y + 4) << "\" text-anchor=\"end\">" << label(decade) << "</text>\n";
     if (!minor) continue;
     for (int m = 2; m <= 9 && m * decade <= axis.hi; ++m) {
       const double ym = axis.y(m * decade);
-      svg << "<line x1=\"";
-      svg.px(left - 3) << "\" y1=\"";
-      svg.px(ym) << "\" x2=\"";
-      svg.px(left) << "\" y2=\"";
-      svg.px(ym) << "\" stroke=\"#333\"/>\n";
+      drawLine(svg, left - 3, ym, left, ym, "#333");
     }
   }
-  svg << "<line x1=\"";
-  svg.px(left) << "\" y1=\"";
-  svg.px(axis.top) << "\" x2=\"";
-  svg.px(left) << "\" y2=\"";
-  svg.px(axis.bottom) << "\" stroke=\"#333\"/>\n";
+  drawLine(svg, left, axis.top, left, axis.bottom, "#333");
   const double mid = 0.5 * (axis.top + axis.bottom);
   svg << "<text x=\"16\" y=\"";
   svg.px(mid) << "\" text-anchor=\"middle\" transform=\"rotate(-90 16 ";
@@ -160,23 +134,12 @@ void drawAxis(Svg& svg, const LogAxis& axis, double left, double right) {
 void drawLimit(Svg& svg, const LogAxis& axis, double timeLimit, double left, double right) {
   if (!(timeLimit > 0.0)) return;
   const double y = axis.y(timeLimit);
-  svg << "<g class=\"time-limit\"><line x1=\"";
-  svg.px(left) << "\" y1=\"";
-  svg.px(y) << "\" x2=\"";
-  svg.px(right) << "\" y2=\"";
-  svg.px(y) << "\" stroke=\"#c0392b\" stroke-dasharray=\"6 4\"/>";
+  svg << "<g class=\"time-limit\">";
+  drawLine(svg, left, y, right, y, "#c0392b", " stroke-dasharray=\"6 4\"");
   svg << "<text x=\"";
   svg.px(right) << "\" y=\"";
   svg.px(y - 4) << "\" text-anchor=\"end\" font-size=\"10\" fill=\"#c0392b\">time limit "
                 << label(timeLimit) << " s</text></g>\n";
-}
-
-void drawLine(Svg& svg, double x1, double y1, double x2, double y2, const char* extra = "") {
-  svg << "<line x1=\"";
-  svg.px(x1) << "\" y1=\"";
-  svg.px(y1) << "\" x2=\"";
-  svg.px(x2) << "\" y2=\"";
-  svg.px(y2) << "\" stroke=\"#222\"" << extra << "/>\n";
 }
 
 /// One planner's box, whiskers, outliers and unsolved marks.
@@ -186,7 +149,7 @@ void drawPlanner(Svg& svg, const PlannerSummary& s, const LogAxis& axis, double 
   for (const double t : s.times)
     if (std::isfinite(t)) times.push_back(t);
   const unsigned unsolved = s.runs > s.solved ? s.runs - s.solved : 0;
-  svg << "<g class=\"planner\" data-planner=\"" << escape(s.name) << "\">\n";
+  svg << "<g class=\"planner\" data-planner=\"" << escapeMarkup(s.name) << "\">\n";
   if (!times.empty()) {
     const BoxStats b = boxStats(times);
     const double half = 0.5 * boxWidth;
@@ -200,10 +163,10 @@ void drawPlanner(Svg& svg, const PlannerSummary& s, const LogAxis& axis, double 
     svg.px(top) << "\" width=\"";
     svg.px(boxWidth) << "\" height=\"";
     svg.px(std::max(bottom - top, 1.0))
-        << "\" fill=\"#aec7e8\" stroke=\"#222\"><title>" << escape(s.name) << ": median "
+        << "\" fill=\"#aec7e8\" stroke=\"#222\"><title>" << escapeMarkup(s.name) << ": median "
         << label(b.median) << " s, quartiles " << label(b.q1) << " s and " << label(b.q3)
         << " s</title></rect>\n";
-    drawLine(svg, cx - half, axis.y(b.median), cx + half, axis.y(b.median),
+    drawLine(svg, cx - half, axis.y(b.median), cx + half, axis.y(b.median), "#222",
              " stroke-width=\"2.5\" class=\"median\"");
     // Unsolved runs sit at the time limit and get their own mark instead.
     unsigned toSkip = unsolved;
@@ -237,7 +200,7 @@ void drawPlanner(Svg& svg, const PlannerSummary& s, const LogAxis& axis, double 
   }
   svg << "<text x=\"";
   svg.px(cx) << "\" y=\"";
-  svg.px(axis.bottom + 18) << "\" text-anchor=\"middle\" font-size=\"12\">" << escape(s.name)
+  svg.px(axis.bottom + 18) << "\" text-anchor=\"middle\" font-size=\"12\">" << escapeMarkup(s.name)
                            << "</text>\n";
   svg << "<text class=\"solved\" x=\"";
   svg.px(cx) << "\" y=\"";
@@ -305,8 +268,8 @@ std::string boxPlotSvg(const BenchResult& result, const BoxPlotStyle& style) {
   svg.px(height) << "\" font-family=\"sans-serif\">\n";
   svg << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   svg << "<text x=\"";
-  svg.px(0.5 * width) << "\" y=\"24\" text-anchor=\"middle\" font-size=\"14\">" << escape(title)
-                      << "</text>\n";
+  svg.px(0.5 * width) << "\" y=\"24\" text-anchor=\"middle\" font-size=\"14\">"
+                      << escapeMarkup(title) << "</text>\n";
   drawAxis(svg, axis, left, right);
   drawLimit(svg, axis, result.timeLimit, left, right);
 
