@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../problem/arm_problem.h"
 #include "qmp/bench/planner_arena.h"
 #include "qmp/problem/builtin.h"
 
@@ -335,23 +336,8 @@ TEST_F(Cli, BenchWithoutOmplDemosStopsBeforeTheRunsAndSaysToInstallIt) {
 // stdout and no crash.
 namespace {
 
-const std::string kErrorData = std::string(QMP_SOURCE_DIR) + "/tests/problem/data/errors/";
-
-/// The problem of a 2R arm (tests/problem/data/errors/arm.urdf) beside a
-/// post, which builds; each pair of `edits` replaces its first text.
-std::string armProblem(const std::vector<std::pair<std::string, std::string>>& edits = {}) {
-  std::string text = "robot: {urdf: " + kErrorData +
-                     "arm.urdf}\n"
-                     "world:\n  - {name: post, box: [0.2, 0.2, 1], pose: {xyz: [0, 1.5, 0]}}\n"
-                     "start: {joints: {shoulder: 0, elbow: 0}}\n"
-                     "goal: {joints: {shoulder: 1, elbow: 0.5}}\n";
-  for (const auto& [from, to] : edits) {
-    const auto at = text.find(from);
-    if (at == std::string::npos) throw std::runtime_error("no '" + from + "' in the arm problem");
-    text.replace(at, from.size(), to);
-  }
-  return text;
-}
+using qmp::test::armProblem;
+using qmp::test::kErrorData;
 
 class CliErrors : public Cli {
  protected:

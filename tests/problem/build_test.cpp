@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "arm_problem.h"
 #include "qmp/error.h"
 #include "qmp/problem/build.h"
 #include "qmp/spaces/quotient_space.h"
@@ -164,23 +165,8 @@ TEST(BuildProblem, BaxterGetsTheTwoArmTreeLevels) {
 // one line that starts with the problem file and names the field.
 namespace {
 
-const std::string kErrors = std::string(QMP_SOURCE_DIR) + "/tests/problem/data/errors/";
-
-/// A valid problem of the 2R arm of data/errors/arm.urdf beside a post at
-/// y = 1.5, with `edit` applied (each pair replaces its first text).
-std::string armProblem(const std::vector<std::pair<std::string, std::string>>& edits = {}) {
-  std::string text = "robot: {urdf: " + kErrors +
-                     "arm.urdf}\n"
-                     "world:\n  - {name: post, box: [0.2, 0.2, 1], pose: {xyz: [0, 1.5, 0]}}\n"
-                     "start: {joints: {shoulder: 0, elbow: 0}}\n"
-                     "goal: {joints: {shoulder: 1, elbow: 0.5}}\n";
-  for (const auto& [from, to] : edits) {
-    const auto at = text.find(from);
-    if (at == std::string::npos) throw std::runtime_error("no '" + from + "' in the arm problem");
-    text.replace(at, from.size(), to);
-  }
-  return text;
-}
+using qmp::test::armProblem;
+using qmp::test::kErrorData;
 
 /// Writes `text` as NAME.yaml in this test's own folder and returns the
 /// message of the InputError that building it throws ("" if none).
@@ -225,7 +211,7 @@ TEST(BuildProblemErrors, AGoalJointOutsideItsLimitsNamesTheJointAndTheLimits) {
 }
 
 TEST(BuildProblemErrors, AFloatingBaseOutsideTheBoundsNamesTheAxisAndTheBounds) {
-  const std::string text = "robot: {urdf: " + kErrors +
+  const std::string text = "robot: {urdf: " + kErrorData +
                            "arm.urdf, base: floating, bounds: {min: [-3, -3, -3], max: [3, 3, "
                            "3]}}\nstart: {base: {xyz: [0, 0, 2]}}\n"
                            "goal: {base: {xyz: [1, 0, 5]}}\n";
@@ -244,53 +230,54 @@ TEST(BuildProblemErrors, AGoalInSelfCollisionNamesBothLinks) {
 }
 
 TEST(BuildProblemErrors, AMalformedUrdfNamesTheFieldTheUrdfAndItsLine) {
-  expectMessage(buildError(armProblem({{"arm.urdf", "malformed.urdf"}})),
-                "arm.yaml: robot.urdf: ", {kErrors + "malformed.urdf (line 3)", "malformed XML"});
+  expectMessage(buildError(armProblem({{"arm.urdf", "malformed.urdf"}})), "arm.yaml: robot.urdf: ",
+                {kErrorData + "malformed.urdf (line 3)", "malformed XML"});
 }
 
 TEST(BuildProblemErrors, AMalformedWorldUrdfNamesItsField) {
   expectMessage(
-      buildError(armProblem({{"world:", "world_urdf: " + kErrors + "malformed.urdf\nworld:"}})),
-      "arm.yaml: world_urdf: ", {kErrors + "malformed.urdf", "malformed XML"});
+      buildError(armProblem({{"world:", "world_urdf: " + kErrorData + "malformed.urdf\nworld:"}})),
+      "arm.yaml: world_urdf: ", {kErrorData + "malformed.urdf", "malformed XML"});
 }
 
 TEST(BuildProblemErrors, AMalformedWorldMeshNamesTheFieldTheObstacleAndTheMesh) {
   expectMessage(buildError(armProblem({{"{name: post, box: [0.2, 0.2, 1]",
-                                        "{name: shelf, mesh: " + kErrors + "malformed.stl"}})),
+                                        "{name: shelf, mesh: " + kErrorData + "malformed.stl"}})),
                 "arm.yaml: world[0].mesh: ",
-                {"obstacle 'shelf'", kErrors + "malformed.stl", "cannot be read"});
+                {"obstacle 'shelf'", kErrorData + "malformed.stl", "cannot be read"});
 }
 
 TEST(BuildProblemErrors, AWorldMeshWithoutTrianglesSaysSo) {
-  expectMessage(buildError(armProblem({{"{name: post, box: [0.2, 0.2, 1]",
-                                        "{name: shelf, mesh: " + kErrors + "no_facets.stl"}})),
-                "arm.yaml: world[0].mesh: ",
-                {"obstacle 'shelf'", kErrors + "no_facets.stl", "the file contains no triangles"});
+  expectMessage(
+      buildError(armProblem({{"{name: post, box: [0.2, 0.2, 1]",
+                              "{name: shelf, mesh: " + kErrorData + "no_facets.stl"}})),
+      "arm.yaml: world[0].mesh: ",
+      {"obstacle 'shelf'", kErrorData + "no_facets.stl", "the file contains no triangles"});
 }
 
 TEST(BuildProblemErrors, ADegenerateWorldMeshSaysSo) {
   expectMessage(buildError(armProblem({{"{name: post, box: [0.2, 0.2, 1]",
-                                        "{name: shelf, mesh: " + kErrors + "degenerate.obj"}})),
+                                        "{name: shelf, mesh: " + kErrorData + "degenerate.obj"}})),
                 "arm.yaml: world[0].mesh: ",
-                {"obstacle 'shelf'", kErrors + "degenerate.obj", "the mesh is degenerate"});
+                {"obstacle 'shelf'", kErrorData + "degenerate.obj", "the mesh is degenerate"});
 }
 
 TEST(BuildProblemErrors, ADegenerateRobotMeshNamesTheUrdfAndTheLink) {
-  const std::string text = "robot: {urdf: " + kErrors +
+  const std::string text = "robot: {urdf: " + kErrorData +
                            "degenerate_link.urdf}\nstart: {joints: {j: 0}}\n"
                            "goal: {joints: {j: 1}}\n";
   expectMessage(buildError(text), "arm.yaml: robot.urdf: ",
-                {kErrors + "degenerate_link.urdf", "link 'base'", "the mesh is degenerate"});
+                {kErrorData + "degenerate_link.urdf", "link 'base'", "the mesh is degenerate"});
 }
 
 TEST(BuildProblemErrors, AnSrdfThatNamesAnUnknownLinkIsNamed) {
   expectMessage(
-      buildError(armProblem({{"arm.urdf}", "arm.urdf, srdf: " + kErrors + "ghost.srdf}"}})),
-      "arm.yaml: robot.srdf: ", {kErrors + "ghost.srdf", "link 'ghost'"});
+      buildError(armProblem({{"arm.urdf}", "arm.urdf, srdf: " + kErrorData + "ghost.srdf}"}})),
+      "arm.yaml: robot.srdf: ", {kErrorData + "ghost.srdf", "link 'ghost'"});
 }
 
 TEST(BuildProblemErrors, ASphereOnAnUnknownOrNonRootLinkIsNamed) {
-  const std::string floating = "robot: {urdf: " + kErrors +
+  const std::string floating = "robot: {urdf: " + kErrorData +
                                "arm.urdf, base: floating, bounds: {min: [-3, -3, -3], max: [3, "
                                "3, 3]}}\nlevels: [{sphere: {radius: 0.05, link: LINK}}, full]\n"
                                "start: {base: {xyz: [0, 0, 2]}}\ngoal: {base: {xyz: [1, 0, 2]}}\n";
@@ -307,7 +294,7 @@ TEST(BuildProblemErrors, ASphereOnAnUnknownOrNonRootLinkIsNamed) {
 }
 
 TEST(BuildProblemErrors, ALevelWhoseDeclaredSpaceIsNotItsRobotsIsRejected) {
-  expectMessage(buildError(armProblem({{"world:", "levels:\n  - {urdf: " + kErrors +
+  expectMessage(buildError(armProblem({{"world:", "levels:\n  - {urdf: " + kErrorData +
                                                       "arm.urdf, space: SE3}\n  - full\nworld:"}})),
                 "arm.yaml: levels[0].space: ",
                 {"declares SE3 (dimension 6), but the level's robot moves in R2 (dimension 2)"});
@@ -315,8 +302,7 @@ TEST(BuildProblemErrors, ALevelWhoseDeclaredSpaceIsNotItsRobotsIsRejected) {
 
 TEST(BuildProblem, JointsZeroIsTheBaseAloneOfAFloatingRobot) {
   const std::string snake = std::string(QMP_SOURCE_DIR) + "/benchmarks/snake/snake.yaml";
-  Variant v(snake, "  - urdf: snake_head.urdf\n    space: SE3\n", "  - joints: 0\n",
-            "base-alone");
+  Variant v(snake, "  - urdf: snake_head.urdf\n    space: SE3\n", "  - joints: 0\n", "base-alone");
   const auto p = loadProblemFile(v.path());
   ASSERT_EQ(p.levels.size(), 3u);
   EXPECT_EQ(spaceOf(p, 0), "R3");
