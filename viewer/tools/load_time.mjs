@@ -8,19 +8,13 @@
 // Prints, per load, the wall time from navigation to the first painted
 // frame and the page's own timings (window.qmpViewer.timings, ms since
 // navigation: data parsed, scene built, first render, first frame).
-import fs from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
-import { createRequire } from 'node:module';
 import { pathToFileURL } from 'node:url';
 
+import { takeOption, withHeadlessChromium } from './headless.mjs';
+
 const args = process.argv.slice(2);
-const take = (name, fallback) => {
-  const i = args.indexOf(name);
-  if (i < 0) return fallback;
-  const [value] = args.splice(i, 2).slice(1);
-  return value;
-};
+const take = (name, fallback) => takeOption(args, name, fallback);
 const nodeModules = path.resolve(take('--node-modules', 'node_modules'));
 const runs = Number(take('--runs', '3'));
 const [width, height] = take('--size', '1200x800').split('x').map(Number);
@@ -30,16 +24,7 @@ if (!page || !(runs >= 1)) {
   process.exit(2);
 }
 
-const { chromium } = createRequire(path.join(nodeModules, 'index.js'))('playwright-core');
-const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'qmp-load-time-'));
-const browser = await chromium.launchPersistentContext(userDataDir, {
-  executablePath: '/usr/bin/chromium',
-  headless: true,
-  viewport: { width, height },
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--use-angle=swiftshader',
-    '--enable-unsafe-swiftshader'],
-});
-try {
+await withHeadlessChromium(nodeModules, { width, height }, async (browser) => {
   const tab = browser.pages()[0] || await browser.newPage();
   for (let i = 0; i < runs; ++i) {
     const started = Date.now();
@@ -52,7 +37,4 @@ try {
       `${ms(t.dataParsed)}, scene ${ms(t.sceneBuilt)}, rendered ${ms(t.firstRender)}, ` +
       `painted ${ms(t.firstFrame)})`);
   }
-} finally {
-  await browser.close();
-  fs.rmSync(userDataDir, { recursive: true, force: true });
-}
+});

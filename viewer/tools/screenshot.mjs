@@ -5,19 +5,13 @@
 //                       [--size 1200x800]
 //
 // FRACTION (default 0.45) is how far along the path the robot is shown.
-import fs from 'node:fs';
-import os from 'node:os';
 import path from 'node:path';
-import { createRequire } from 'node:module';
 import { pathToFileURL } from 'node:url';
 
+import { takeOption, withHeadlessChromium } from './headless.mjs';
+
 const args = process.argv.slice(2);
-const take = (name, fallback) => {
-  const i = args.indexOf(name);
-  if (i < 0) return fallback;
-  const [value] = args.splice(i, 2).slice(1);
-  return value;
-};
+const take = (name, fallback) => takeOption(args, name, fallback);
 const nodeModules = path.resolve(take('--node-modules', 'node_modules'));
 const at = Number(take('--at', '0.45'));
 const [width, height] = take('--size', '1200x800').split('x').map(Number);
@@ -27,17 +21,7 @@ if (!page || !out) {
   process.exit(2);
 }
 
-const { chromium } = createRequire(path.join(nodeModules, 'index.js'))('playwright-core');
-const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'qmp-screenshot-'));
-const browser = await chromium.launchPersistentContext(userDataDir, {
-  executablePath: '/usr/bin/chromium',
-  headless: true,
-  viewport: { width, height },
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run',
-    '--disable-background-networking', '--disable-component-update', '--disable-sync',
-    '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
-});
-try {
+await withHeadlessChromium(nodeModules, { width, height }, async (browser) => {
   const tab = await browser.newPage();
   await tab.goto(pathToFileURL(path.resolve(page)).href, { timeout: 120000 });
   await tab.waitForFunction(() => window.qmpViewer && (window.qmpViewer.ready ||
@@ -49,7 +33,4 @@ try {
     requestAnimationFrame(done))));
   await tab.screenshot({ path: out });
   console.log(`wrote ${out}`);
-} finally {
-  await browser.close();
-  fs.rmSync(userDataDir, { recursive: true, force: true });
-}
+});
