@@ -1,8 +1,10 @@
 #include "view_scene.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <memory>
 
@@ -72,6 +74,66 @@ std::string base64Uint32(const std::vector<std::uint32_t>& values) {
   return base64(bytes);
 }
 
+std::string base64Uint16(const std::vector<std::uint16_t>& values) {
+  std::vector<std::uint8_t> bytes;
+  bytes.reserve(values.size() * 2);
+  for (std::uint16_t v : values) {
+    bytes.push_back(static_cast<std::uint8_t>(v));
+    bytes.push_back(static_cast<std::uint8_t>(v >> 8));
+  }
+  return base64(bytes);
+}
+
+PageMesh pageMesh(const std::vector<Eigen::Vector3d>& vertices,
+                  const std::vector<Eigen::Vector3i>& triangles) {
+  // Vertices are merged by the bits of their Float32 coordinates (with -0
+  // as +0), which orders every value, NaN included.
+  using Key = std::array<std::uint32_t, 3>;
+  const auto bits = [](float f) {
+    if (f == 0.0f) f = 0.0f;
+    std::uint32_t b;
+    std::memcpy(&b, &f, sizeof b);
+    return b;
+  };
+  constexpr std::uint32_t kUnnumbered = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> number(vertices.size(), kUnnumbered);
+  std::map<Key, std::uint32_t> byPosition;
+  std::vector<Eigen::Vector3f> merged;
+  PageMesh out;
+  out.triangles = triangles.size();
+  out.indices.reserve(triangles.size() * 3);
+  for (const Eigen::Vector3i& t : triangles)
+    for (int c = 0; c < 3; ++c) {
+      const auto v = static_cast<std::size_t>(t[c]);
+      if (number[v] == kUnnumbered) {
+        const Eigen::Vector3f p = vertices[v].cast<float>();
+        const auto [it, inserted] = byPosition.emplace(
+            Key{bits(p.x()), bits(p.y()), bits(p.z())}, static_cast<std::uint32_t>(merged.size()));
+        if (inserted) merged.push_back(p);
+        number[v] = it->second;
+      }
+      out.indices.push_back(number[v]);
+    }
+  if (merged.empty()) return out;
+  Eigen::Vector3f lo = merged.front(), hi = merged.front();
+  for (const Eigen::Vector3f& p : merged) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  constexpr double kLevels = 65535.0;
+  out.quantized.reserve(merged.size() * 3);
+  for (int c = 0; c < 3; ++c) {
+    out.min[c] = lo[c];
+    out.step[c] = static_cast<float>((static_cast<double>(hi[c]) - lo[c]) / kLevels);
+  }
+  for (const Eigen::Vector3f& p : merged)
+    for (int c = 0; c < 3; ++c) {
+      const double q = out.step[c] > 0.0f ? (static_cast<double>(p[c]) - lo[c]) / out.step[c] : 0.0;
+      out.quantized.push_back(static_cast<std::uint16_t>(std::clamp(std::lround(q), 0L, 65535L)));
+    }
+  return out;
+}
+
 namespace {
 
 /// A pose as the page reads it: x, y, z, qx, qy, qz, qw.
@@ -113,21 +175,27 @@ class MeshTable {
     return it->second;
   }
 
+  /// Each mesh as pageMesh() makes it; indices as Uint16 where the mesh
+  /// has few enough vertices (indexBytes 2), else as Uint32 (indexBytes 4).
   json toJson() const {
     json out = json::array();
     for (const auto& mesh : meshes_) {
-      std::vector<float> positions;
-      positions.reserve(mesh->vertices.size() * 3);
-      for (const Eigen::Vector3d& v : mesh->vertices)
-        for (int c = 0; c < 3; ++c) positions.push_back(static_cast<float>(v[c]));
-      std::vector<std::uint32_t> indices;
-      indices.reserve(mesh->triangles.size() * 3);
-      for (const Eigen::Vector3i& t : mesh->triangles)
-        for (int c = 0; c < 3; ++c) indices.push_back(static_cast<std::uint32_t>(t[c]));
-      out.push_back({{"vertices", mesh->vertices.size()},
-                     {"triangles", mesh->triangles.size()},
-                     {"positions", base64Float32(positions)},
-                     {"indices", base64Uint32(indices)}});
+      const PageMesh m = pageMesh(mesh->vertices, mesh->triangles);
+      const std::size_t vertexCount = m.quantized.size() / 3;
+      json entry = {{"vertices", vertexCount},
+                    {"triangles", m.triangles},
+                    {"min", m.min},
+                    {"step", m.step},
+                    {"positions", base64Uint16(m.quantized)}};
+      if (vertexCount <= 65536) {
+        entry["indexBytes"] = 2;
+        const std::vector<std::uint16_t> small(m.indices.begin(), m.indices.end());
+        entry["indices"] = base64Uint16(small);
+      } else {
+        entry["indexBytes"] = 4;
+        entry["indices"] = base64Uint32(m.indices);
+      }
+      out.push_back(std::move(entry));
     }
     return out;
   }

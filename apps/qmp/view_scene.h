@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
 #include "qmp/problem/problem.h"
@@ -29,6 +30,26 @@ std::string base64(const std::vector<std::uint8_t>& bytes);
 std::string base64Float32(const std::vector<float>& values);
 /// Base64 of the values as little-endian Uint32.
 std::string base64Uint32(const std::vector<std::uint32_t>& values);
+/// Base64 of the values as little-endian Uint16.
+std::string base64Uint16(const std::vector<std::uint16_t>& values);
+
+/// A triangle mesh as the page embeds it: vertices at the same position
+/// merged (the page shades by face, so nothing is lost), numbered in the
+/// order the triangles first use them (so that a renderer's vertex cache
+/// hits more often), and each coordinate quantized to 16 bits over the
+/// mesh's bounding box: vertex i is at min + quantized[i] * step, within
+/// step / 2 of the original (about 5 um for a link of 30 cm).
+struct PageMesh {
+  std::size_t triangles{0};
+  std::vector<float> min = std::vector<float>(3, 0.0f);
+  std::vector<float> step = std::vector<float>(3, 0.0f);
+  std::vector<std::uint16_t> quantized;  ///< 3 per vertex
+  std::vector<std::uint32_t> indices;    ///< 3 per triangle
+};
+
+/// The page's form of a mesh given by its vertices and triangles.
+PageMesh pageMesh(const std::vector<Eigen::Vector3d>& vertices,
+                  const std::vector<Eigen::Vector3i>& triangles);
 
 struct PageOptions {
   /// Frames per path segment, before the cap; more frames, smoother turns.

@@ -26,6 +26,31 @@ export function uint32(text) {
   return new Uint32Array(b.buffer, b.byteOffset, b.byteLength >> 2);
 }
 
+export function uint16(text) {
+  const b = decodeBase64(text);
+  return new Uint16Array(b.buffer, b.byteOffset, b.byteLength >> 1);
+}
+
+/// A page mesh's vertex positions (16-bit, over its bounding box: see
+/// apps/qmp/view_scene.h) as Float32, which is what the GPU is given.
+export function meshPositions(mesh) {
+  const q = uint16(mesh.positions);
+  const out = new Float32Array(q.length);
+  const [x0, y0, z0] = mesh.min;
+  const [sx, sy, sz] = mesh.step;
+  for (let i = 0; i < q.length; i += 3) {
+    out[i] = x0 + q[i] * sx;
+    out[i + 1] = y0 + q[i + 1] * sy;
+    out[i + 2] = z0 + q[i + 2] * sz;
+  }
+  return out;
+}
+
+/// A page mesh's triangles: Uint16 indices where it has few enough vertices.
+export function meshIndices(mesh) {
+  return mesh.indexBytes === 2 ? uint16(mesh.indices) : uint32(mesh.indices);
+}
+
 export const LEVEL_COLOURS = ['#1f77b4', '#e8710a', '#2ca02c', '#9467bd', '#d62728', '#17becf',
   '#8c564b', '#e377c2'];
 
@@ -61,8 +86,8 @@ export class GeometryCache {
       default: {
         const m = this.meshes[shape.mesh];
         const g = new THREE.BufferGeometry();
-        g.setAttribute('position', new THREE.BufferAttribute(float32(m.positions), 3));
-        g.setIndex(new THREE.BufferAttribute(uint32(m.indices), 1));
+        g.setAttribute('position', new THREE.BufferAttribute(meshPositions(m), 3));
+        g.setIndex(new THREE.BufferAttribute(meshIndices(m), 1));
         g.computeBoundingSphere();
         this.triangles += m.triangles;
         return g;

@@ -239,6 +239,35 @@ await test('each level has a toggle that hides its roadmap', async () => {
   }
 });
 
+/// The page's ring (16-bit positions over its box, Uint16 indices; see
+/// apps/qmp/view_scene.h) holds the STL's triangles in order, each corner
+/// within half a quantization step of the file's, and fewer vertices than
+/// the file's three per triangle (equal positions are merged).
+function checkRingMesh(mesh) {
+  const stl = fs.readFileSync(path.join(dataDir, 'ring.stl'));
+  const count = stl.readUInt32LE(80);
+  check(mesh.triangles === count, `the page's ring has ${mesh.triangles} triangles, the STL ${count}`);
+  check(mesh.indexBytes === 2, `expected Uint16 indices for ${mesh.vertices} vertices`);
+  const bytes = (text) => Buffer.from(text, 'base64');
+  const q = bytes(mesh.positions);
+  const indices = bytes(mesh.indices);
+  check(q.length === mesh.vertices * 6 && indices.length === count * 6, 'wrong buffer sizes');
+  check(mesh.vertices < count * 3 / 2, `${mesh.vertices} vertices: equal positions not merged`);
+  let worst = 0;
+  for (let t = 0; t < count; ++t) {
+    for (let c = 0; c < 3; ++c) {
+      const v = indices.readUInt16LE((3 * t + c) * 2);
+      check(v < mesh.vertices, `index ${v} out of range`);
+      for (let k = 0; k < 3; ++k) {
+        const page = mesh.min[k] + q.readUInt16LE((3 * v + k) * 2) * mesh.step[k];
+        const file = stl.readFloatLE(84 + 50 * t + 12 + 12 * c + 4 * k);
+        worst = Math.max(worst, Math.abs(page - file) / (mesh.step[k] / 2 + 1e-6));
+      }
+    }
+  }
+  check(worst <= 1, `a corner is ${worst.toFixed(2)} half-steps away from the STL's`);
+}
+
 await test('a page for a mesh world shows the mesh', async () => {
   const file = path.join(workDir, 'mesh_world.html');
   qmp('view', path.join(dataDir, 'mesh_world_result.json'), '-o', file);
@@ -246,6 +275,8 @@ await test('a page for a mesh world shows the mesh', async () => {
   const meshes = await page.evaluate(() =>
     JSON.parse(document.getElementById('qmp-data').textContent).meshes.length);
   check(meshes === 1, `expected the ring's one mesh in the page, found ${meshes}`);
+  checkRingMesh(await page.evaluate(() =>
+    JSON.parse(document.getElementById('qmp-data').textContent).meshes[0]));
   check(await page.evaluate(() => window.qmpViewer.worldMeshCount()) === 1,
     'the world has no mesh object');
   await page.evaluate(() => window.qmpViewer.setTime(0));
