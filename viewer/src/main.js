@@ -18,16 +18,29 @@ function baseDuration(frameCount) {
   return Math.min(20, Math.max(4, frameCount / 60));
 }
 
-/// True for a software renderer (SwiftShader, llvmpipe), where multisampling
-/// costs seconds of the first frame and the page is better without it.
-function softwareRenderer() {
-  const probe = document.createElement('canvas').getContext('webgl2');
-  if (!probe) return false;
-  const info = probe.getExtension('WEBGL_debug_renderer_info');
-  const name = info ? String(probe.getParameter(info.UNMASKED_RENDERER_WEBGL)) : '';
-  const lose = probe.getExtension('WEBGL_lose_context');
-  if (lose) lose.loseContext();
+/// True for a software renderer (SwiftShader, llvmpipe).
+function softwareRenderer(gl) {
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  const name = info ? String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL)) : '';
   return /swiftshader|llvmpipe|software/i.test(name);
+}
+
+/// The renderer, without multisampling on a software renderer, where it
+/// costs seconds of the first frame. The canvas's own context, made
+/// without it, tells which renderer this is: losing a separate probe
+/// context held the GPU process for 0.28 s before the page's own context
+/// could start (a chromium trace of a first load on SwiftShader). On a GPU,
+/// a fresh canvas gets an antialiased context instead.
+function makeRenderer(canvas) {
+  // three.js's own attributes, but for antialias.
+  const gl = canvas.getContext('webgl2', { alpha: true, depth: true, stencil: false,
+    antialias: false, premultipliedAlpha: true, preserveDrawingBuffer: false });
+  if (!gl || softwareRenderer(gl)) return new THREE.WebGLRenderer({ canvas, context: gl });
+  const lose = gl.getExtension('WEBGL_lose_context');
+  if (lose) lose.loseContext();
+  const fresh = canvas.cloneNode(false);
+  canvas.replaceWith(fresh);
+  return new THREE.WebGLRenderer({ canvas: fresh, antialias: true });
 }
 
 function start() {
@@ -35,8 +48,8 @@ function start() {
   const timings = { scriptStart: performance.now() };
   const data = JSON.parse(document.getElementById('qmp-data').textContent);
   timings.dataParsed = performance.now();
-  const canvas = document.getElementById('view');
-  const renderer = new THREE.WebGLRenderer({ canvas, antialias: !softwareRenderer() });
+  const renderer = makeRenderer(document.getElementById('view'));
+  const canvas = renderer.domElement;
   renderer.setPixelRatio(window.devicePixelRatio || 1);
   renderer.setSize(window.innerWidth, window.innerHeight, false);
   const resolution = new THREE.Vector2(window.innerWidth, window.innerHeight);
@@ -221,10 +234,15 @@ function start() {
   timings.sceneBuilt = performance.now();
   showTime(0);
   render();
-  // Waits for the GPU, so that the timings include compiling the shaders
-  // and drawing the first frame, not only issuing them.
-  renderer.getContext().finish();
+  // Waits for the GPU, so that the timing includes compiling the shaders
+  // and drawing the first frame, not only issuing them: reading a pixel
+  // does, where chromium's gl.finish() is only a flush.
+  const gl = renderer.getContext();
+  gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
   timings.firstRender = performance.now();
+  // What the first frame drew, for the load-time report.
+  const firstFrameDrawn = { drawCalls: renderer.info.render.calls,
+    triangles: renderer.info.render.triangles, programs: renderer.info.programs.length };
   const api = {
     ready: false,
     loadMs: null,
@@ -245,6 +263,7 @@ function start() {
     render,
     scene,
     timings,
+    firstFrameDrawn,
   };
   window.qmpViewer = api;
   // Ready once the first frame has been painted: the second animation

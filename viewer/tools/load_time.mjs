@@ -6,8 +6,10 @@
 //   node load_time.mjs --node-modules DIR PAGE.html [--runs 3] [--size 1200x800]
 //
 // Prints, per load, the wall time from navigation to the first painted
-// frame and the page's own timings (window.qmpViewer.timings, ms since
-// navigation: data parsed, scene built, first render, first frame).
+// frame, the page's own timings (window.qmpViewer.timings, ms since
+// navigation: data parsed, scene built, first frame drawn by the GPU, first
+// frame painted) and what the first frame drew (draw calls, triangles,
+// shader programs).
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 
@@ -32,9 +34,11 @@ await withHeadlessChromium(nodeModules, { width, height }, async (browser) => {
     await tab.waitForFunction(() => window.qmpViewer && (window.qmpViewer.ready ||
       window.qmpViewer.error), null, { timeout: 120000 });
     const t = await tab.evaluate(() => window.qmpViewer.timings || {});
+    const drawn = await tab.evaluate(() => window.qmpViewer.firstFrameDrawn);
     const ms = (x) => (x === undefined ? '-' : `${Math.round(x)}`);
     console.log(`load ${i + 1}: ${Date.now() - started} ms to the first frame (parsed ` +
       `${ms(t.dataParsed)}, scene ${ms(t.sceneBuilt)}, rendered ${ms(t.firstRender)}, ` +
-      `painted ${ms(t.firstFrame)})`);
+      `painted ${ms(t.firstFrame)}` + (drawn ? `; ${drawn.drawCalls} draw calls, ` +
+      `${drawn.triangles} triangles, ${drawn.programs} programs)` : ')'));
   }
 });
