@@ -87,6 +87,8 @@ function start() {
   // The world, see-through by default so that narrow passages show.
   const initialOpacity = data.world.length > 0 ? 0.4 : 1;
   const worldMaterial = solidMaterial('#a9afb8', initialOpacity);
+  // The ghosts' depth test, so that the two share their GPU state.
+  worldMaterial.depthFunc = THREE.LessDepth;
   const world = buildWorld(data.world, geometries, worldMaterial);
   scene.add(world);
 

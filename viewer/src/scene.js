@@ -148,6 +148,11 @@ export function solidMaterial(colour, opacity = 1) {
     color: colour,
     flatShading: true, // normals from the faces: meshes carry no normals
     side: THREE.DoubleSide, // mirrored (negative-scale) meshes turn inside out
+    // three.js draws a see-through double-sided object twice, its back
+    // faces then its front ones. One pass looks the same in one colour with
+    // no depth writes; on SwiftShader, the ghosts' second passes were 40 %
+    // of the Baxter page's first-frame triangles.
+    forceSinglePass: true,
     transparent: opacity < 1,
     opacity,
     depthWrite: opacity >= 1,
