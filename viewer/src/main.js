@@ -79,8 +79,10 @@ function start() {
   goalMaterial.depthFunc = THREE.LessDepth;
   const startGhost = new RobotInstance(data.robot, geometries, () => startMaterial);
   const goalGhost = new RobotInstance(data.robot, geometries, () => goalMaterial);
-  startGhost.showFrame(float32(data.start), 0);
-  goalGhost.showFrame(float32(data.goal), 0);
+  const startPoses = float32(data.start);
+  const goalPoses = float32(data.goal);
+  startGhost.showFrame(startPoses, 0);
+  goalGhost.showFrame(goalPoses, 0);
   ghosts.add(startGhost.group, goalGhost.group);
   scene.add(ghosts);
 
@@ -97,6 +99,15 @@ function start() {
   const poses = float32(frames.poses);
   const trace = float32(frames.trace);
   const lines = [];
+  // A ghost is not drawn while the robot stands on it, at the first or the
+  // last frame where those have the ghost's poses. It would fail the depth
+  // test all but everywhere (on the Baxter page, 77 pixels of 960000 passed,
+  // specks where the two programs' depths round apart), and on SwiftShader
+  // it was a third of the first frame's triangles.
+  const linkFloats = data.robot.links.length * 7;
+  const atFrame = (ghost, frame) => ghost.every((v, i) => v === poses[frame * linkFloats + i]);
+  const startAtFirst = atFrame(startPoses, 0);
+  const goalAtLast = atFrame(goalPoses, frames.count - 1);
   const pathLine = frames.count > 1 ? fatLine(Array.from(trace), '#1d232b', 2, resolution) : null;
   if (pathLine) {
     pathLine.name = 'path';
@@ -184,6 +195,8 @@ function start() {
     const f = Math.min(Math.floor(u), Math.max(0, frames.count - 2));
     if (frames.count > 1) robot.showBetween(poses, f, u - f, qa, qb);
     else robot.showFrame(poses, 0);
+    startGhost.group.visible = !(startAtFirst && u === 0);
+    goalGhost.group.visible = !(goalAtLast && u === frames.count - 1);
     if (panel) panel.setFraction(duration > 0 ? time / duration : 0);
   };
   const tick = (now) => {
@@ -257,6 +270,10 @@ function start() {
     pause: () => setPlaying(false),
     isPlaying: () => playing,
     levelVisible: (k) => levelGroups[k].visible,
+    // Whether the start and the goal ghost are drawn now (both hidden by
+    // the panel's ghost toggle, each while the robot stands on it).
+    ghostsDrawn: () => [ghosts.visible && startGhost.group.visible,
+      ghosts.visible && goalGhost.group.visible],
     setLevelVisible: (k, on) => { levelGroups[k].visible = on; render(); },
     hasRoadmap: (k) => levelGroups[k].children.length > 0,
     // Obstacles drawn from the page's meshes (primitives have their own types).

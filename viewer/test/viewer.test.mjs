@@ -216,6 +216,28 @@ await test('playing moves the robot along the path in time', async () => {
   check(Math.abs(t - 0.5) < 0.01, `the slider at the middle put the robot at ${t} of the path`);
 });
 
+await test('a ghost is left out only while the robot stands on it, where it would not show', async () => {
+  const page = await doubleLView();
+  const drawnAt = (f) => page.evaluate((f) => {
+    window.qmpViewer.setTime(window.qmpViewer.duration * f);
+    return window.qmpViewer.ghostsDrawn();
+  }, f);
+  check(JSON.stringify(await drawnAt(0.5)) === '[true,true]', 'mid-path, a ghost is not drawn');
+  check(JSON.stringify(await drawnAt(1)) === '[true,false]', 'at the goal, expected the start ghost only');
+  check(JSON.stringify(await drawnAt(0)) === '[false,true]', 'at the start, expected the goal ghost only');
+  const without = await viewShot(page);
+  // Drawn anyway, the start ghost fails the depth test on the robot.
+  await page.evaluate(() => {
+    window.qmpViewer.scene.getObjectByName('ghosts').children[0].visible = true;
+    window.qmpViewer.render();
+  });
+  // (Where the two shaders' depths round apart, a speck may pass.)
+  const p = await pixels(without, await viewShot(page));
+  check(p.differing < 1e-4,
+    `the start ghost over the robot changed ${(100 * p.differing).toFixed(3)} % of the view`);
+  await page.evaluate(() => window.qmpViewer.setTime(0));
+});
+
 await test('each level has a toggle that hides its roadmap', async () => {
   const page = await doubleLView();
   const count = await page.evaluate(() => window.qmpViewer.levelCount);
