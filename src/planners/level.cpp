@@ -160,6 +160,7 @@ void Level::growRestriction() {
 }
 
 void Level::onNewLowerPath(const ob::PlannerTerminationCondition& ptc) {
+  ++stats_.lowerPaths;
   if (restriction_ && settings_.restrictionShare > 0.0) {
     restriction_->reset(graph_.state(start_), graph_.state(goal_));
   }

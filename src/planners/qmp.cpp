@@ -171,10 +171,10 @@ void QMP::Impl::reportLevels(const QMP& planner) const {
     const LevelStats s = levels_[k]->stats();
     OMPL_INFORM(
         "%s: %s: %zu vertices, %zu edges, %zu samples (%zu invalid), %zu edges rejected, "
-        "%zu lifts (%zu connected), %zu restriction iterations (%zu connected; trees reach "
+        "%zu lower paths, %zu lifts (%zu connected), %zu restriction iterations (%zu connected; trees reach "
         "s = %.2f and %.2f)",
         planner.getName().c_str(), levelName(k).c_str(), s.vertices, s.edges, s.samples,
-        s.invalidSamples, s.rejectedEdges, s.lifts, s.liftsConnected, s.restrictionIterations,
+        s.invalidSamples, s.rejectedEdges, s.lowerPaths, s.lifts, s.liftsConnected, s.restrictionIterations,
         s.restrictionConnected, s.restrictionStartReach, s.restrictionGoalReach);
   }
 }
@@ -192,7 +192,8 @@ ob::PlannerStatus QMP::Impl::solve(const ob::PlannerTerminationCondition& ptc, Q
     Level* best = nullptr;
     double bestDensity = 0.0;
     for (std::size_t k = 0; k < active_; ++k) {
-      const double d = levels_[k]->density();
+      double d = levels_[k]->density();
+      if (k + 1 < active_ && levels_[k]->solved()) d *= settings_.solvedLevelWeight;
       if (best == nullptr || d < bestDensity) {
         best = levels_[k].get();
         bestDensity = d;
@@ -322,6 +323,10 @@ QMP::QMP(std::vector<ob::SpaceInformationPtr> levels, const std::string& name)
   p.declareParam<unsigned>(
       "restriction_widen", [this](unsigned v) { settings_.restrictionWiden = v; },
       [this] { return settings_.restrictionWiden; });
+  p.declareParam<double>(
+      "solved_level_weight",
+      [this](double v) { settings_.solvedLevelWeight = std::max(1e-6, v); },
+      [this] { return settings_.solvedLevelWeight; });
   p.declareParam<double>(
       "path_bias_floor", [this](double v) { settings_.pathBiasFloor = std::clamp(v, 0.0, 1.0); },
       [this] { return settings_.pathBiasFloor; });

@@ -191,6 +191,35 @@ TEST_F(QMPTest, TheRestrictionSearchAloneLiftsANonSpuriousLowerPath) {
   }
 }
 
+TEST_F(QMPTest, ASolvedLevelWeightAboveOneGivesASolvedLevelFewerTurns) {
+  // R1 < R2 with a full wall at y = 0.5 in R2: level 1 is solved at once,
+  // level 2 never. The same seed and the same number of termination
+  // checks, with and without solved levels weighed 16 times in the queue.
+  double share[2] = {0.0, 0.0};  // level 1's samples / level 2's growth calls
+  for (int variant = 0; variant < 2; ++variant) {
+    auto levels = std::vector<ob::SpaceInformationPtr>{
+        realLevel(1, [](const ob::State*) { return true; }),
+        realLevel(2, [](const ob::State* s) { return std::abs(coord(s, 1) - 0.5) > 0.02; })};
+    QMP planner(levels);
+    planner.setSeed(7);
+    if (variant == 1) {
+      ASSERT_TRUE(planner.params().setParam("solved_level_weight", "16"));
+      EXPECT_EQ(planner.params().getParam("solved_level_weight")->getValue(), "16");
+    }
+    planner.setProblemDefinition(problem(levels.back(), {0.1, 0.1}, {0.9, 0.9}));
+    planner.setup();
+    int checks = 0;
+    const ob::PlannerTerminationCondition ptc([&checks] { return ++checks > 20000; });
+    ASSERT_EQ(planner.solve(ptc), ob::PlannerStatus::TIMEOUT);
+    const auto stats = planner.levelStats();
+    ASSERT_TRUE(stats[0].solved);
+    EXPECT_GE(stats[1].lowerPaths, 1u) << "level 2 got level 1's path";
+    share[variant] = static_cast<double>(stats[0].samples) /
+                     static_cast<double>(stats[1].samples + stats[1].restrictionIterations);
+  }
+  EXPECT_LT(share[1], share[0] / 4) << "weighed: " << share[1] << ", paper: " << share[0];
+}
+
 TEST_F(QMPTest, RestrictionShareZeroIsThePapersSamplingOnly) {
   auto levels = hypercube(5);
   QMP planner(levels);

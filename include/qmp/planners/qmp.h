@@ -91,6 +91,10 @@ struct QMPSettings {
   /// copy, 20 s limit) 2000 solved 6 of 6 seeds, median 1.7 s; 0 solved
   /// 5 of 6, median 8.4 s.
   unsigned restrictionWiden{2000};
+  /// Beyond the paper: the density priority queue weighs a solved level
+  /// below the newest one by this factor, so it takes 1/factor of the
+  /// turns it would take (1: the paper, every level by its density).
+  double solvedLevelWeight{1.0};
   /// Growth calls of a solved level between two updates of its shortest
   /// path p_k (an improved p_k is lifted to the level above).
   unsigned pathRefreshInterval{64};
@@ -108,6 +112,7 @@ struct LevelStats {
   std::size_t samples{0};
   std::size_t invalidSamples{0};
   std::size_t rejectedEdges{0};
+  std::size_t lowerPaths{0};      ///< lower solution paths p_{k-1} received (new or shorter)
   std::size_t lifts{0};           ///< attempts to lift the lower path (per order)
   std::size_t liftsConnected{0};  ///< of which connected start and goal
   std::size_t restrictionIterations{0};  ///< RRT-Connect iterations over p_{k-1}
