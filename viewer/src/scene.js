@@ -68,6 +68,11 @@ export class GeometryCache {
     let g = this.built.get(key);
     if (!g) {
       g = this.make(shape);
+      // Positions only, as the meshes have: the materials shade by face, and
+      // a primitive with normals needed a shader program of its own (on
+      // SwiftShader, each program costs the first frame its compilation).
+      g.deleteAttribute('normal');
+      g.deleteAttribute('uv');
       this.built.set(key, g);
     }
     return g;
