@@ -171,11 +171,12 @@ void QMP::Impl::reportLevels(const QMP& planner) const {
     const LevelStats s = levels_[k]->stats();
     OMPL_INFORM(
         "%s: %s: %zu vertices, %zu edges, %zu samples (%zu invalid), %zu edges rejected, "
-        "%zu lower paths, %zu lifts (%zu connected), %zu restriction iterations (%zu connected; trees reach "
-        "s = %.2f and %.2f)",
+        "%zu lower paths, %zu lifts (%zu connected), %zu restriction iterations (%zu "
+        "connected; trees reach s = %.2f and %.2f)",
         planner.getName().c_str(), levelName(k).c_str(), s.vertices, s.edges, s.samples,
-        s.invalidSamples, s.rejectedEdges, s.lowerPaths, s.lifts, s.liftsConnected, s.restrictionIterations,
-        s.restrictionConnected, s.restrictionStartReach, s.restrictionGoalReach);
+        s.invalidSamples, s.rejectedEdges, s.lowerPaths, s.lifts, s.liftsConnected,
+        s.restrictionIterations, s.restrictionConnected, s.restrictionStartReach,
+        s.restrictionGoalReach);
   }
 }
 
@@ -324,8 +325,7 @@ QMP::QMP(std::vector<ob::SpaceInformationPtr> levels, const std::string& name)
       "restriction_widen", [this](unsigned v) { settings_.restrictionWiden = v; },
       [this] { return settings_.restrictionWiden; });
   p.declareParam<double>(
-      "solved_level_weight",
-      [this](double v) { settings_.solvedLevelWeight = std::max(1e-6, v); },
+      "solved_level_weight", [this](double v) { settings_.solvedLevelWeight = std::max(1e-6, v); },
       [this] { return settings_.solvedLevelWeight; });
   p.declareParam<double>(
       "path_bias_floor", [this](double v) { settings_.pathBiasFloor = std::clamp(v, 0.0, 1.0); },

@@ -112,9 +112,9 @@ struct LevelStats {
   std::size_t samples{0};
   std::size_t invalidSamples{0};
   std::size_t rejectedEdges{0};
-  std::size_t lowerPaths{0};      ///< lower solution paths p_{k-1} received (new or shorter)
-  std::size_t lifts{0};           ///< attempts to lift the lower path (per order)
-  std::size_t liftsConnected{0};  ///< of which connected start and goal
+  std::size_t lowerPaths{0};             ///< lower solution paths p_{k-1} received (new or shorter)
+  std::size_t lifts{0};                  ///< attempts to lift the lower path (per order)
+  std::size_t liftsConnected{0};         ///< of which connected start and goal
   std::size_t restrictionIterations{0};  ///< RRT-Connect iterations over p_{k-1}
   std::size_t restrictionConnected{0};   ///< of which connected start and goal
   /// Path parameters reached by the restriction's start and goal trees.
