@@ -47,11 +47,11 @@ std::string base64(const std::vector<std::uint8_t>& bytes) {
 
 namespace {
 
-void appendLittleEndian(std::vector<std::uint8_t>& out, std::uint32_t v) {
-  out.push_back(static_cast<std::uint8_t>(v));
-  out.push_back(static_cast<std::uint8_t>(v >> 8));
-  out.push_back(static_cast<std::uint8_t>(v >> 16));
-  out.push_back(static_cast<std::uint8_t>(v >> 24));
+/// The bytes of an unsigned integer, least significant first.
+template <typename Unsigned>
+void appendLittleEndian(std::vector<std::uint8_t>& out, Unsigned v) {
+  for (std::size_t i = 0; i < sizeof(Unsigned); ++i)
+    out.push_back(static_cast<std::uint8_t>(v >> (8 * i)));
 }
 
 }  // namespace
@@ -77,10 +77,7 @@ std::string base64Uint32(const std::vector<std::uint32_t>& values) {
 std::string base64Uint16(const std::vector<std::uint16_t>& values) {
   std::vector<std::uint8_t> bytes;
   bytes.reserve(values.size() * 2);
-  for (std::uint16_t v : values) {
-    bytes.push_back(static_cast<std::uint8_t>(v));
-    bytes.push_back(static_cast<std::uint8_t>(v >> 8));
-  }
+  for (std::uint16_t v : values) appendLittleEndian(bytes, v);
   return base64(bytes);
 }
 
