@@ -9,7 +9,7 @@
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
-#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/math/bv/OBB.h>
 #include <fcl/narrowphase/collision.h>
 
 #include "qmp/error.h"
@@ -137,7 +137,7 @@ Shape makeCylinder(double radius, double length) {
 Shape makeMesh(std::shared_ptr<const TriangleMesh> mesh) {
   Shape s;
   s.kind = robot::Geometry::Kind::Mesh;
-  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  auto bvh = std::make_shared<fcl::BVHModel<fcl::OBBd>>();
   std::vector<fcl::Triangle> triangles;
   triangles.reserve(mesh->triangles.size());
   for (const Eigen::Vector3i& t : mesh->triangles) {
@@ -157,7 +157,7 @@ Shape makeMesh(std::shared_ptr<const TriangleMesh> mesh) {
   }
   s.localCenter = 0.5 * (lower + upper);
   s.localHalfExtent = 0.5 * (upper - lower);
-  const double obbSide = 2.0 * bvh->getBV(0).bv.obb.extent.minCoeff();
+  const double obbSide = 2.0 * bvh->getBV(0).bv.extent.minCoeff();
   s.thinnest = thinnestMeshPart(*mesh, obbSide);
   s.geometry = std::move(bvh);
   s.mesh = std::move(mesh);

@@ -6,9 +6,17 @@
 /// between every checker and thread. Queries go through FCL's
 /// geometry-level fcl::collide(geometry, transform, geometry, transform),
 /// which takes const geometry, builds its solver on the stack, and for
-/// OBBRSS meshes uses the oriented traversal that reads the BVH without
+/// OBB meshes uses the oriented traversal that reads the BVH without
 /// copying or transforming it. No fcl::CollisionObject is used, because its
 /// constructor writes the shared geometry's cached local AABB.
+///
+/// Why OBB and not OBBRSS: a mesh against a primitive (a link hull against a
+/// box obstacle) first bounds the primitive by one BV of the mesh's type.
+/// FCL 0.7 has closed forms of that for OBB (box, sphere, cylinder, ...) but
+/// fits an OBBRSS from the covariance of the primitive's corners, with an
+/// eigen-decomposition, on every call: half of the KUKA benchmark's time
+/// went there. OBBRSS is better only for distance queries, which qmp does
+/// not make.
 #pragma once
 
 #include <cmath>
@@ -57,7 +65,7 @@ struct Shape {
 Shape makeBox(const Eigen::Vector3d& sides);
 Shape makeSphere(double radius);
 Shape makeCylinder(double radius, double length);
-/// Builds an OBBRSS BVH over the mesh (which must pass loadMesh's checks).
+/// Builds an OBB BVH over the mesh (which must pass loadMesh's checks).
 Shape makeMesh(std::shared_ptr<const TriangleMesh> mesh);
 
 /// Robust estimate of the thickness of a mesh's thinnest part:
