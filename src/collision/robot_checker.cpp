@@ -73,6 +73,9 @@ RobotCollisionChecker::RobotCollisionChecker(std::shared_ptr<const robot::Model>
     if (active_[static_cast<std::size_t>(shapes[i].link)])
       activeShapes_.push_back(static_cast<int>(i));
   }
+  std::vector<int> shapeLinks;
+  for (const int i : activeShapes_) shapeLinks.push_back(shapes[static_cast<std::size_t>(i)].link);
+  posedLinks_ = robot::withAncestors(*model_, shapeLinks);
   shapePose_.assign(geometry_->shapes().size(), Eigen::Isometry3d::Identity());
   shapeBox_.assign(geometry_->shapes().size(), Aabb());
 
@@ -114,7 +117,7 @@ RobotCollisionChecker::RobotCollisionChecker(std::shared_ptr<const robot::Model>
 }
 
 void RobotCollisionChecker::placeShapes(const Eigen::Isometry3d& base, const double* q) const {
-  robot::forwardKinematics(*model_, data_, base, q);
+  robot::forwardKinematics(*model_, data_, base, q, posedLinks_);
   const std::vector<LinkShape>& shapes = geometry_->shapes();
   for (const int i : activeShapes_) {
     const auto si = static_cast<std::size_t>(i);

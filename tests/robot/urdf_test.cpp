@@ -1,6 +1,7 @@
 // Loading the real Panda, KUKA LWR and Baxter URDFs, with link poses checked
 // against transform chains written out here from the URDF numbers; and the
 // loader's error messages.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -231,6 +232,39 @@ TEST(BaxterUrdf, LeftArmPosesMatchTheHandWrittenChain) {
     poseOf(m, q, "left_upper_forearm", &pose);
     expectPose(pose, baxterLeftForearm(arm), scale == 0.0 ? "forearm, q = 0" : "forearm, q");
   }
+}
+
+TEST(BaxterUrdf, PosingOnlyTheLeftArmAndItsAncestorsGivesTheFullSweepsPoses) {
+  SKIP_WITHOUT_ASSETS();
+  const Model m = loadAsset("baxter/baxter.urdf");
+  const int forearm = m.linkIndex("left_lower_forearm");
+  const int shoulder = m.linkIndex("left_upper_shoulder");
+  ASSERT_GE(forearm, 0);
+  const std::vector<int> links = withAncestors(m, {forearm, shoulder});
+  // The chain from the root: sorted, each link's parent in the list, the
+  // root first, and nothing of the right arm or the head.
+  ASSERT_FALSE(links.empty());
+  EXPECT_EQ(links.front(), 0);
+  EXPECT_TRUE(std::is_sorted(links.begin(), links.end()));
+  for (const int i : links) {
+    const int j = m.links[static_cast<std::size_t>(i)].parentJoint;
+    if (j < 0) continue;
+    const int parent = m.joints[static_cast<std::size_t>(j)].parentLink;
+    EXPECT_TRUE(std::binary_search(links.begin(), links.end(), parent)) << m.links[i].name;
+  }
+  EXPECT_FALSE(std::binary_search(links.begin(), links.end(), m.linkIndex("right_upper_shoulder")));
+  EXPECT_FALSE(std::binary_search(links.begin(), links.end(), m.linkIndex("head")));
+
+  std::vector<double> q(m.dofCount());
+  for (std::size_t i = 0; i < q.size(); ++i) q[i] = 0.1 * static_cast<double>(i) - 0.6;
+  Data all(m), some(m);
+  forwardKinematics(m, all, Eigen::Isometry3d::Identity(), q.data());
+  const Eigen::Isometry3d untouched = Eigen::Translation3d(7, 7, 7) * Eigen::Isometry3d::Identity();
+  for (auto& pose : some.linkPose) pose = untouched;
+  forwardKinematics(m, some, Eigen::Isometry3d::Identity(), q.data(), links);
+  for (const int i : links) expectPose(some.linkPose[i], all.linkPose[i], m.links[i].name.c_str());
+  const int right = m.linkIndex("right_lower_forearm");
+  expectPose(some.linkPose[right], untouched, "a link outside the list is not written");
 }
 
 // ---------------------------------------------------------------- errors

@@ -91,7 +91,8 @@ class RobotCollisionChecker {
   std::shared_ptr<const RobotGeometry> geometry_;
   std::shared_ptr<const World> world_;
   std::vector<bool> active_;
-  std::vector<int> activeShapes_;                    ///< shape indices of active links
+  std::vector<int> activeShapes_;  ///< shape indices of active links
+  std::vector<int> posedLinks_;    ///< the links of active shapes and their ancestors
   std::vector<std::pair<int, int>> selfLinkPairs_;   ///< link indices
   std::vector<std::pair<int, int>> selfShapePairs_;  ///< shape indices
 

@@ -80,4 +80,15 @@ struct Data {
 void forwardKinematics(const Model& model, Data& data, const Eigen::Isometry3d& basePose,
                        const double* q);
 
+/// Computes the world poses of `links` only, which must hold every ancestor
+/// of each of its links and be sorted (parent first), as withAncestors
+/// returns it; the other poses in `data` are left as they were. A nested
+/// robot's checker poses its own links, not the whole robot's.
+void forwardKinematics(const Model& model, Data& data, const Eigen::Isometry3d& basePose,
+                       const double* q, const std::vector<int>& links);
+
+/// `links` and all their ancestors, sorted: the links whose poses
+/// forwardKinematics must compute before those of `links` are known.
+std::vector<int> withAncestors(const Model& model, const std::vector<int>& links);
+
 }  // namespace qmp::robot
