@@ -137,16 +137,16 @@ void Level::growRestriction() {
   if (settings_.restrictionWiden > 0) {
     const auto doublings = std::min<std::size_t>(
         kMaxDoublings, restriction_->iterations() / settings_.restrictionWiden);
-    tube = std::min(tube * static_cast<double>(1u << doublings),
-                    lower_->si_->getMaximumExtent());
+    tube = std::min(tube * static_cast<double>(1u << doublings), lower_->si_->getMaximumExtent());
   }
   const auto baseAt = [this](double s, ob::State* base) {
     lower_->graph_.pointState(lowerPathPoint(s * lower_->pathLength_), base);
   };
-  if (!restriction_->iterate(baseAt, tube,
-                             settings_.restrictionRange * si_->getMaximumExtent())) {
-    return;
-  }
+  const double before = restriction_->work();
+  const bool connected =
+      restriction_->iterate(baseAt, tube, settings_.restrictionRange * si_->getMaximumExtent());
+  stats_.restrictionWork += restriction_->work() - before;
+  if (!connected) return;
   ++stats_.restrictionConnected;
   restriction_->solution(sectionStates_, sectionS_);
   VertexId prev = start_;
@@ -155,30 +155,44 @@ void Level::growRestriction() {
   }
   graph_.addEdge(prev, goal_, si_->distance(graph_.state(prev), graph_.state(goal_)));
   // A later search (after a failed certification) starts afresh.
-  restriction_->reset(graph_.state(start_), graph_.state(goal_));
+  resetRestriction();
   publish();
+}
+
+void Level::resetRestriction() {
+  restriction_->reset(graph_.state(start_), graph_.state(goal_));
+  roadmapWork_ = 0.0;
+}
+
+bool Level::restrictionsTurn() {
+  if (!restriction_ || !restriction_->active() || !lower_->solved_ ||
+      lower_->pathVertices_.empty()) {
+    return false;
+  }
+  // The share diminishes with the iterations spent over one p_{k-1}, as
+  // the paper's path bias does with its samples: a p_{k-1} without a
+  // section leaves the roadmap more and more of the level's turns.
+  const double share =
+      settings_.restrictionShare /
+      (1.0 + static_cast<double>(restriction_->iterations()) / settings_.restrictionDecay);
+  if (!(share > 0.0)) return false;
+  if (settings_.restrictionShareOf == ShareOf::Turns) return rng_.uniform01() < share;
+  // By work: the roadmap goes once it is owed at least one unit of the
+  // check work since the reset (its part below 1 - share); otherwise the
+  // restriction does.
+  const double total = restriction_->work() + roadmapWork_;
+  return roadmapWork_ + 1.0 > (1.0 - share) * total;
 }
 
 void Level::onNewLowerPath(const ob::PlannerTerminationCondition& ptc) {
   ++stats_.lowerPaths;
-  if (restriction_ && settings_.restrictionShare > 0.0) {
-    restriction_->reset(graph_.state(start_), graph_.state(goal_));
-  }
+  if (restriction_ && settings_.restrictionShare > 0.0) resetRestriction();
   if (settings_.liftPath) liftLowerPath(ptc);
 }
 
 void Level::grow(const ob::PlannerTerminationCondition& ptc) {
   ++growsSincePath_;
-  // The share diminishes with the iterations spent over one p_{k-1}, as
-  // the paper's path bias does with its samples: a p_{k-1} without a
-  // section leaves the roadmap more and more of the level's turns.
-  const double share =
-      restriction_ && restriction_->active()
-          ? settings_.restrictionShare /
-                (1.0 + static_cast<double>(restriction_->iterations()) / settings_.restrictionDecay)
-          : 0.0;
-  if (share > 0.0 && lower_->solved_ && !lower_->pathVertices_.empty() &&
-      rng_.uniform01() < share) {
+  if (restrictionsTurn()) {
     growRestriction();
     return;
   }
@@ -191,13 +205,20 @@ void Level::grow(const ob::PlannerTerminationCondition& ptc) {
     // A thickened base can leave the lower free space; by the necessary
     // condition of nested robots (Theorem 1) the lift is then infeasible,
     // and the nested robot's check is the cheaper one.
-    if ((settings_.epsilon > 0.0 || settings_.pathEpsilon > 0.0) &&
-        !lower_->si_->isValid(base_.get())) {
-      ++stats_.invalidSamples;
-      return;
+    if (settings_.epsilon > 0.0 || settings_.pathEpsilon > 0.0) {
+      addRoadmapWork(1.0);
+      if (!lower_->si_->isValid(base_.get())) {
+        ++stats_.invalidSamples;
+        return;
+      }
     }
   }
-  if (!si_->satisfiesBounds(qRand_.get()) || !si_->isValid(qRand_.get())) {
+  if (!si_->satisfiesBounds(qRand_.get())) {
+    ++stats_.invalidSamples;
+    return;
+  }
+  addRoadmapWork(1.0);
+  if (!si_->isValid(qRand_.get())) {
     ++stats_.invalidSamples;
     return;
   }
@@ -269,6 +290,8 @@ VertexId Level::extend(VertexId prev, const ob::State* state, GraphPoint anchor)
 std::pair<VertexId, bool> Level::step(VertexId prev, const ob::State* target, GraphPoint prevAnchor,
                                       GraphPoint targetAnchor, VertexId existing) {
   std::pair<ob::State*, double> lv{lastValid_.get(), 0.0};
+  addRoadmapWork(
+      static_cast<double>(si_->getStateSpace()->validSegmentCount(graph_.state(prev), target)));
   if (si_->checkMotion(graph_.state(prev), target, lv)) {
     if (existing != kNone) {
       if (existing != prev)

@@ -94,6 +94,7 @@ class Level {
 
   LevelStats stats_;
   std::unique_ptr<PathRestriction> restriction_;  // levels k > 1
+  double roadmapWork_{0.0};  // check work of the roadmap since the restriction's reset
   std::vector<const ompl::base::State*> sectionStates_;
   std::vector<double> sectionS_;
 
@@ -113,6 +114,14 @@ class Level {
   /// One RRT-Connect iteration over p_{k-1}; on success adds the section
   /// found to G_k, which connects start and goal.
   void growRestriction();
+  /// Starts the restriction search over (new p_{k-1}, or after a section).
+  void resetRestriction();
+  /// Whether this growth call goes to the restriction (restrictionShare).
+  bool restrictionsTurn();
+  void addRoadmapWork(double work) {
+    roadmapWork_ += work;
+    stats_.roadmapWork += work;
+  }
   void neighbours(VertexId v);
   void connectStraight(VertexId from, VertexId to,
                        const ompl::base::PlannerTerminationCondition& ptc);

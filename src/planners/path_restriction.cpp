@@ -47,6 +47,7 @@ std::size_t PathRestriction::addNode(const ob::State* q, std::size_t parent, dou
 void PathRestriction::reset(const ob::State* start, const ob::State* goal) {
   count_ = 0;
   iterations_ = 0;
+  work_ = 0.0;
   reach_[0] = 0.0;
   reach_[1] = 1.0;
   for (auto& tree : trees_) tree->clear();
@@ -67,10 +68,11 @@ PathRestriction::Extension PathRestriction::extend(int tree, const ob::State* ta
     si_->getStateSpace()->interpolate(state(near), target, f, qNew_.get());
     next = qNew_.get();
   }
-  if (!si_->satisfiesBounds(next) || !si_->isValid(next) ||
-      !si_->checkMotion(state(near), next)) {
-    return Extension::Trapped;
-  }
+  if (!si_->satisfiesBounds(next)) return Extension::Trapped;
+  work_ += 1.0;
+  if (!si_->isValid(next)) return Extension::Trapped;
+  work_ += static_cast<double>(si_->getStateSpace()->validSegmentCount(state(near), next));
+  if (!si_->checkMotion(state(near), next)) return Extension::Trapped;
   added = addNode(next, near, s_[near] + f * (sTarget - s_[near]), tree);
   return f < 1.0 ? Extension::Advanced : Extension::Reached;
 }
@@ -83,7 +85,9 @@ bool PathRestriction::iterate(const BaseAt& baseAt, double tube, double range) {
   if (tube > 0.0) {
     spaces::perturbInBall(*lowerSi_->getStateSpace(), rng_, tube, base_.get());
     // Theorem 1: a base outside the lower free space cannot lift.
-    if (!lowerSi_->satisfiesBounds(base_.get()) || !lowerSi_->isValid(base_.get())) return false;
+    if (!lowerSi_->satisfiesBounds(base_.get())) return false;
+    work_ += 1.0;
+    if (!lowerSi_->isValid(base_.get())) return false;
   }
   spaces::sampleUniform(*quotient_.fibre(), rng_, fibre_.get());
   quotient_.lift(base_.get(), fibre_.get(), qRand_.get());

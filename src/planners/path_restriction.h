@@ -54,6 +54,10 @@ class PathRestriction {
   double goalReach() const { return reach_[1]; }
   /// Iterations since the last reset.
   std::size_t iterations() const { return iterations_; }
+  /// Collision-check work since the last reset: one per state checked
+  /// (the base in the lower space included) plus validSegmentCount per
+  /// motion checked.
+  double work() const { return work_; }
 
  private:
   enum class Extension { Trapped, Advanced, Reached };
@@ -70,8 +74,9 @@ class PathRestriction {
   double range_{0.0};
   double reach_[2]{0.0, 1.0};
   std::size_t iterations_{0};
-  int grow_{0};                         // the tree that extends next
-  std::size_t meetA_{0}, meetB_{0};     // the two nodes that met (start tree, goal tree)
+  double work_{0.0};
+  int grow_{0};                      // the tree that extends next
+  std::size_t meetA_{0}, meetB_{0};  // the two nodes that met (start tree, goal tree)
   const ompl::base::State* query_{nullptr};
   spaces::OwnedState qRand_, qNew_, base_, fibre_;
 

@@ -172,11 +172,11 @@ void QMP::Impl::reportLevels(const QMP& planner) const {
     OMPL_INFORM(
         "%s: %s: %zu vertices, %zu edges, %zu samples (%zu invalid), %zu edges rejected, "
         "%zu lower paths, %zu lifts (%zu connected), %zu restriction iterations (%zu "
-        "connected; trees reach s = %.2f and %.2f)",
+        "connected; trees reach s = %.2f and %.2f); check work: roadmap %.0f, restriction %.0f",
         planner.getName().c_str(), levelName(k).c_str(), s.vertices, s.edges, s.samples,
         s.invalidSamples, s.rejectedEdges, s.lowerPaths, s.lifts, s.liftsConnected,
         s.restrictionIterations, s.restrictionConnected, s.restrictionStartReach,
-        s.restrictionGoalReach);
+        s.restrictionGoalReach, s.roadmapWork, s.restrictionWork);
   }
 }
 
@@ -278,6 +278,12 @@ ConnectStrategy parseConnect(const std::string& s) {
   if (s == "straight") return ConnectStrategy::Straight;
   throw InputError("QMP parameter connect: unknown value '" + s + "' (known: graph, straight)");
 }
+ShareOf parseShareOf(const std::string& s) {
+  if (s == "work") return ShareOf::Work;
+  if (s == "turns") return ShareOf::Turns;
+  throw InputError("QMP parameter restriction_share_of: unknown value '" + s +
+                   "' (known: work, turns)");
+}
 }  // namespace
 
 QMP::QMP(std::vector<ob::SpaceInformationPtr> levels, const std::string& name)
@@ -295,6 +301,12 @@ QMP::QMP(std::vector<ob::SpaceInformationPtr> levels, const std::string& name)
   p.declareParam<std::string>(
       "metric", [this](std::string v) { settings_.metric = parseMetric(v); },
       [this] { return std::string(settings_.metric == Metric::Graph ? "graph" : "plain"); });
+  p.declareParam<std::string>(
+      "restriction_share_of",
+      [this](std::string v) { settings_.restrictionShareOf = parseShareOf(v); },
+      [this] {
+        return std::string(settings_.restrictionShareOf == ShareOf::Work ? "work" : "turns");
+      });
   p.declareParam<std::string>(
       "connect", [this](std::string v) { settings_.connect = parseConnect(v); },
       [this] {
@@ -318,8 +330,7 @@ QMP::QMP(std::vector<ob::SpaceInformationPtr> levels, const std::string& name)
       "restriction_tube", [this](double v) { settings_.restrictionTube = v; },
       [this] { return settings_.restrictionTube; });
   p.declareParam<double>(
-      "restriction_decay",
-      [this](double v) { settings_.restrictionDecay = std::max(1.0, v); },
+      "restriction_decay", [this](double v) { settings_.restrictionDecay = std::max(1.0, v); },
       [this] { return settings_.restrictionDecay; });
   p.declareParam<unsigned>(
       "restriction_widen", [this](unsigned v) { settings_.restrictionWiden = v; },

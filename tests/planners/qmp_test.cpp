@@ -220,6 +220,43 @@ TEST_F(QMPTest, ASolvedLevelWeightAboveOneGivesASolvedLevelFewerTurns) {
   EXPECT_LT(share[1], share[0] / 4) << "weighed: " << share[1] << ", paper: " << share[0];
 }
 
+TEST_F(QMPTest, TheRestrictionShareIsAShareOfCheckWorkOrOfTurns) {
+  // R1 < R2 with a full wall at y = 0.5 in R2: the restriction never
+  // connects, so the split between it and the roadmap runs all along.
+  // By work (the default) the restriction does half of the level's check
+  // work; by turns it takes half of the level's growth calls.
+  for (const std::string of : {"work", "turns"}) {
+    auto levels = std::vector<ob::SpaceInformationPtr>{
+        realLevel(1, [](const ob::State*) { return true; }),
+        realLevel(2, [](const ob::State* s) { return std::abs(coord(s, 1) - 0.5) > 0.02; })};
+    QMP planner(levels);
+    planner.setSeed(3);
+    planner.settings().liftPath = false;
+    ASSERT_TRUE(planner.params().setParam("restriction_share", "0.5"));
+    ASSERT_TRUE(planner.params().setParam("restriction_decay", "1e12"));
+    ASSERT_TRUE(planner.params().setParam("restriction_share_of", of));
+    EXPECT_EQ(planner.params().getParam("restriction_share_of")->getValue(), of);
+    planner.setProblemDefinition(problem(levels.back(), {0.1, 0.1}, {0.9, 0.9}));
+    planner.setup();
+    int checks = 0;
+    const ob::PlannerTerminationCondition ptc([&checks] { return ++checks > 20000; });
+    ASSERT_EQ(planner.solve(ptc), ob::PlannerStatus::TIMEOUT);
+    const qmp::planners::LevelStats level2 = planner.levelStats()[1];
+    ASSERT_GT(level2.samples, 0u);
+    ASSERT_GT(level2.restrictionIterations, 0u);
+    const double workShare = level2.restrictionWork / (level2.restrictionWork + level2.roadmapWork);
+    const double turnShare = static_cast<double>(level2.restrictionIterations) /
+                             static_cast<double>(level2.restrictionIterations + level2.samples);
+    if (of == "work") {
+      EXPECT_NEAR(workShare, 0.5, 0.02) << "turn share " << turnShare;
+    } else {
+      EXPECT_NEAR(turnShare, 0.5, 0.05) << "work share " << workShare;
+    }
+  }
+  QMP planner(hypercube(3));
+  EXPECT_THROW(planner.params().setParam("restriction_share_of", "time"), qmp::InputError);
+}
+
 TEST_F(QMPTest, RestrictionShareZeroIsThePapersSamplingOnly) {
   auto levels = hypercube(5);
   QMP planner(levels);

@@ -32,6 +32,8 @@ namespace qmp::planners {
 
 enum class Metric { Graph, Plain };
 enum class ConnectStrategy { Graph, Straight };
+/// What the restriction's share counts: growth calls, or motion-check work.
+enum class ShareOf { Turns, Work };
 
 /// Every tunable of QMP, with the paper's values as defaults.
 struct QMPSettings {
@@ -65,14 +67,27 @@ struct QMPSettings {
   /// already in its component. false skips them (fewer motion checks, a
   /// sparser roadmap).
   bool connectWithinComponent{true};
-  /// Beyond the paper: the share of a level's growth calls spent on one
-  /// RRT-Connect iteration in the restriction of M_k over the lower
+  /// Beyond the paper: the share of a level's growth spent on
+  /// RRT-Connect iterations in the restriction of M_k over the lower
   /// shortest path p_{k-1} (0: the paper, which only samples it).
-  /// Measured with 20 s limits: on the double L-shape (20 seeds) 0.95
-  /// solved 20/20, median 0.09 s, and 0.8 19/20, median 0.11 s; on the
-  /// KUKA windshield and Baxter primitives (8 and 6 seeds) 0.95 halved
-  /// the median of 0.8 (1.2 s against 1.9 s; 0.56 s against 1.4 s).
+  /// Measured (session 2, by turns, 20 s limits): on the double L-shape
+  /// (20 seeds) 0.95 solved 20/20, median 0.09 s, and 0.8 19/20, median
+  /// 0.11 s; on the KUKA windshield and Baxter primitives (8 and 6 seeds)
+  /// 0.95 halved the median of 0.8 (1.2 s against 1.9 s; 0.56 s against
+  /// 1.4 s).
   double restrictionShare{0.95};
+  /// What the share is a share of. Turns: growth calls, as session 2 built
+  /// it. Work (default): the level's collision-check work since p_{k-1}
+  /// arrived, counted as one per state checked plus OMPL's
+  /// validSegmentCount of each motion checked (deterministic, unlike
+  /// time). A roadmap sample connects to R neighbours along the lower graph
+  /// and costs several restriction iterations, so by turns the roadmap
+  /// took 76 % of the KUKA's time with the restriction at 57 % of the turns
+  /// (perf, seed 3). CPU medians (means) over seeds 1-24 (session 4),
+  /// turns against work: KUKA 2.1 (2.8) and 0.91 (1.19) s, Baxter 2.6
+  /// (2.8) and 1.0 (1.4) s, double L 0.18 (0.23) and 0.10 (0.81) s, the
+  /// mean from one seed of 7.3 s; snake 0.12 and 0.10 s (seeds 1-8).
+  ShareOf restrictionShareOf{ShareOf::Work};
   /// The share is restrictionShare / (1 + n / restrictionDecay) after n
   /// iterations over one p_{k-1}. With 20 s limits, 20000 solved the
   /// double L 20/20 (median 0.12 s) and the KUKA primitive 8/8 (1.8 s);
@@ -119,6 +134,9 @@ struct LevelStats {
   std::size_t restrictionConnected{0};   ///< of which connected start and goal
   /// Path parameters reached by the restriction's start and goal trees.
   double restrictionStartReach{0.0}, restrictionGoalReach{1.0};
+  /// Collision-check work (one per state checked plus validSegmentCount
+  /// per motion checked) of the roadmap and of the restriction search.
+  double roadmapWork{0.0}, restrictionWork{0.0};
   bool solved{false};
 };
 
