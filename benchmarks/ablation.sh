@@ -39,12 +39,16 @@ variants=(
   "no-lifting|$dl|lift_path=0"
   "no-restriction-search|$dl|restriction_share=0"
   "sparse-roadmap|$dl|connect_within_component=0"
-  "paper|$dl|restriction_share=0 lift_path=0 connect=graph"
+  "restriction-share-of-turns|$dl|restriction_share_of=turns"
+  "paper-queue|$dl|solved_level_weight=1"
+  "paper|$dl|restriction_share=0 lift_path=0 connect=graph solved_level_weight=1"
   "auto-levels|benchmarks/double_l/double_l_auto.yaml|"
   "kuka-default|$kuka|"
   "kuka-no-widening|$kuka|restriction_widen=0"
   "kuka-no-restriction-search|$kuka|restriction_share=0"
-  "kuka-paper|$kuka|restriction_share=0 lift_path=0 connect=graph"
+  "kuka-restriction-share-of-turns|$kuka|restriction_share_of=turns"
+  "kuka-paper-queue|$kuka|solved_level_weight=1"
+  "kuka-paper|$kuka|restriction_share=0 lift_path=0 connect=graph solved_level_weight=1"
 )
 
 cd "$root"

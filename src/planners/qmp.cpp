@@ -136,8 +136,8 @@ bool QMP::Impl::onConnected(const ob::PlannerTerminationCondition& ptc, QMP& pla
     L.updatePath();
     if (active_ < levels_.size()) {
       L.setSolved(true);
-      OMPL_DEBUG("%s: %s solved with %zu vertices", planner.getName().c_str(),
-                 levelName(active_ - 1).c_str(), L.graph().vertexCount());
+      OMPL_INFORM("%s: %s solved with %zu vertices", planner.getName().c_str(),
+                  levelName(active_ - 1).c_str(), L.graph().vertexCount());
       activate(active_, ptc);
       continue;
     }

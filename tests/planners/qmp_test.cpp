@@ -202,6 +202,7 @@ TEST_F(QMPTest, ASolvedLevelWeightAboveOneGivesASolvedLevelFewerTurns) {
         realLevel(2, [](const ob::State* s) { return std::abs(coord(s, 1) - 0.5) > 0.02; })};
     QMP planner(levels);
     planner.setSeed(7);
+    ASSERT_TRUE(planner.params().setParam("solved_level_weight", "1"));  // the paper's queue
     if (variant == 1) {
       ASSERT_TRUE(planner.params().setParam("solved_level_weight", "16"));
       EXPECT_EQ(planner.params().getParam("solved_level_weight")->getValue(), "16");
