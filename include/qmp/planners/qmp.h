@@ -35,7 +35,8 @@ enum class ConnectStrategy { Graph, Straight };
 /// What the restriction's share counts: growth calls, or motion-check work.
 enum class ShareOf { Turns, Work };
 
-/// Every tunable of QMP, with the paper's values as defaults.
+/// Every tunable of QMP. The paper's values are the defaults except where a
+/// comment says "beyond the paper"; each such default names the paper's value.
 struct QMPSettings {
   unsigned nearestNeighbors{10};  ///< R
   Metric metric{Metric::Graph};
@@ -116,7 +117,8 @@ struct QMPSettings {
   /// 0.60 (0.89); Baxter 1.02 (1.38), 0.82 (1.01), 0.54 (0.89), 0.42
   /// (0.53); double L 0.10 (0.81), 0.10 (0.24), 0.11 (3.76), 0.10 (1.32);
   /// snake 0.11 (0.12), 0.11 (0.14), 0.08 (0.10), 0.07 (0.09). 4 is the
-  /// default: no mean worse than the paper's, while larger weights starve
+  /// default: a lower mean than the paper's 1 on the KUKA, Baxter and the
+  /// double L (about the same on the snake), while larger weights starve
   /// the double L's sphere level, whose first paths are often spurious.
   double solvedLevelWeight{4.0};
   /// Growth calls of a solved level between two updates of its shortest
