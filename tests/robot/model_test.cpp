@@ -118,6 +118,23 @@ TEST(PlanarArm, ForwardKinematicsMatchesCosSinFormulas) {
   }
 }
 
+TEST(PlanarArm, PosingALinkAndItsAncestorsLeavesTheOtherLinksAlone) {
+  const Model m = planar2R();
+  const int link1 = m.linkIndex("link1"), link2 = m.linkIndex("link2"), tip = m.linkIndex("tip");
+  EXPECT_EQ(withAncestors(m, {link1}), (std::vector<int>{0, link1}));
+  EXPECT_EQ(withAncestors(m, {link2, link1}), (std::vector<int>{0, link1, link2}));
+  EXPECT_EQ(withAncestors(m, {}), std::vector<int>{});
+
+  const std::vector<double> q{0.3, -1.1};
+  Data all(m), some(m);
+  forwardKinematics(m, all, Eigen::Isometry3d::Identity(), q.data());
+  const Eigen::Isometry3d untouched = Eigen::Translation3d(7, 7, 7) * Eigen::Isometry3d::Identity();
+  for (auto& pose : some.linkPose) pose = untouched;
+  forwardKinematics(m, some, Eigen::Isometry3d::Identity(), q.data(), withAncestors(m, {link2}));
+  EXPECT_TRUE(some.linkPose[link2].isApprox(all.linkPose[link2], 1e-12));
+  EXPECT_TRUE(some.linkPose[tip].isApprox(untouched, 0.0));
+}
+
 TEST(PlanarArm, BasePoseMovesTheWholeArm) {
   const Model m = planar2R();
   Data d(m);
