@@ -87,7 +87,7 @@ struct QMPSettings {
   /// (perf, seed 3). CPU medians (means) over seeds 1-24 (session 4),
   /// turns against work: KUKA 2.1 (2.8) and 0.91 (1.19) s, Baxter 2.6
   /// (2.8) and 1.0 (1.4) s, double L 0.18 (0.23) and 0.10 (0.81) s, the
-  /// mean from one seed of 7.3 s; snake 0.12 and 0.10 s (seeds 1-8).
+  /// mean from one seed of 17.0 s; snake 0.12 and 0.10 s (seeds 1-8).
   ShareOf restrictionShareOf{ShareOf::Work};
   /// The share is restrictionShare / (1 + n / restrictionDecay) after n
   /// iterations over one p_{k-1}. With 20 s limits, 20000 solved the
