@@ -144,7 +144,8 @@ void Level::growRestriction() {
   };
   const double before = restriction_->work();
   const bool connected =
-      restriction_->iterate(baseAt, tube, settings_.restrictionRange * si_->getMaximumExtent());
+      restriction_->iterate(baseAt, tube, settings_.restrictionRange * si_->getMaximumExtent(),
+                            settings_.restrictionConnectFromLast);
   stats_.restrictionWork += restriction_->work() - before;
   if (!connected) return;
   ++stats_.restrictionConnected;
@@ -186,7 +187,14 @@ bool Level::restrictionsTurn() {
 
 void Level::onNewLowerPath(const ob::PlannerTerminationCondition& ptc) {
   ++stats_.lowerPaths;
-  if (restriction_ && settings_.restrictionShare > 0.0) resetRestriction();
+  if (restriction_ && settings_.restrictionShare > 0.0) {
+    if (settings_.restrictionKeepTrees && restriction_->active()) {
+      restriction_->rebase();  // the trees stay; the tube and the share start over
+      roadmapWork_ = 0.0;
+    } else {
+      resetRestriction();
+    }
+  }
   if (settings_.liftPath) liftLowerPath(ptc);
 }
 

@@ -56,10 +56,18 @@ void PathRestriction::reset(const ob::State* start, const ob::State* goal) {
   grow_ = 0;
 }
 
+void PathRestriction::rebase() {
+  iterations_ = 0;
+  work_ = 0.0;
+  reach_[0] = 0.0;
+  reach_[1] = 1.0;
+}
+
 PathRestriction::Extension PathRestriction::extend(int tree, const ob::State* target,
-                                                   double sTarget, std::size_t& added) {
+                                                   double sTarget, std::size_t& added,
+                                                   std::size_t from) {
   query_ = target;
-  const std::size_t near = trees_[tree]->nearest(kQuery);
+  const std::size_t near = from != kQuery ? from : trees_[tree]->nearest(kQuery);
   const double d = si_->distance(state(near), target);
   double f = 1.0;
   if (d > range_) f = range_ / d;
@@ -77,7 +85,8 @@ PathRestriction::Extension PathRestriction::extend(int tree, const ob::State* ta
   return f < 1.0 ? Extension::Advanced : Extension::Reached;
 }
 
-bool PathRestriction::iterate(const BaseAt& baseAt, double tube, double range) {
+bool PathRestriction::iterate(const BaseAt& baseAt, double tube, double range,
+                              bool connectFromLast) {
   range_ = range;
   ++iterations_;
   const double s = rng_.uniform01();
@@ -101,7 +110,11 @@ bool PathRestriction::iterate(const BaseAt& baseAt, double tube, double range) {
   const std::size_t target = added;
   Extension e = Extension::Advanced;
   std::size_t reached = 0;
-  while (e == Extension::Advanced) e = extend(b, states_[target].get(), s_[target], reached);
+  std::size_t from = kQuery;  // the first step goes from tree b's nearest node
+  while (e == Extension::Advanced) {
+    e = extend(b, states_[target].get(), s_[target], reached, from);
+    if (connectFromLast) from = reached;
+  }
   if (e != Extension::Reached) return false;
   meetA_ = a == 0 ? target : reached;
   meetB_ = a == 0 ? reached : target;

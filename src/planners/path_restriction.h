@@ -35,12 +35,21 @@ class PathRestriction {
   /// `goal`, states of M_k. The node storage is kept for reuse.
   void reset(const ompl::base::State* start, const ompl::base::State* goal);
   bool active() const { return count_ > 0; }
+  /// For a new p_{k-1}, instead of reset(): keeps both trees, whose states
+  /// are valid in M_k whatever the path, and restarts the iteration count,
+  /// the work and the reaches, so that the tube and the share start over
+  /// on the new path. The kept nodes' path parameters refer to the old
+  /// path; they only seed the parameters of nodes grown from them.
+  void rebase();
 
   /// One iteration of RRT-Connect: a sample of the restriction (base at a
   /// uniform s, moved uniformly within `tube` of it, fibre uniform), an
   /// extension of one tree towards it by at most `range`, and a greedy
-  /// connection of the other tree. True once the trees meet.
-  bool iterate(const BaseAt& baseAt, double tube, double range);
+  /// connection of the other tree. That connection steps from its newest
+  /// node if `connectFromLast` (as RRT-Connect's CONNECT is usually
+  /// written), or from the nearest node of the tree at every step (a
+  /// nearest-neighbour query each). True once the trees meet.
+  bool iterate(const BaseAt& baseAt, double tube, double range, bool connectFromLast = true);
 
   /// After iterate() returned true: the states strictly between start and
   /// goal, in order, with their path parameter s.
@@ -84,7 +93,10 @@ class PathRestriction {
     return i == kQuery ? query_ : states_[i].get();
   }
   std::size_t addNode(const ompl::base::State* q, std::size_t parent, double s, int tree);
-  Extension extend(int tree, const ompl::base::State* target, double sTarget, std::size_t& added);
+  /// Extends `tree` towards `target` from node `from`, or from the
+  /// tree's nearest node if `from` is kQuery.
+  Extension extend(int tree, const ompl::base::State* target, double sTarget, std::size_t& added,
+                   std::size_t from = kQuery);
 };
 
 }  // namespace qmp::planners

@@ -191,6 +191,28 @@ TEST_F(QMPTest, TheRestrictionSearchAloneLiftsANonSpuriousLowerPath) {
   }
 }
 
+TEST_F(QMPTest, SolvesHypercube8WithTheRestrictionsTreesKeptOrDroppedAndEitherConnection) {
+  // Session 4's restriction (trees dropped for each new lower path, the
+  // greedy connection from the nearest node at every step) and the
+  // defaults: both solve, with valid paths, and the parameters read back.
+  for (const std::string value : {"0", "1"}) {
+    auto levels = hypercube(8);
+    QMP planner(levels);
+    planner.setSeed(4);
+    ASSERT_TRUE(planner.params().setParam("restriction_keep_trees", value));
+    ASSERT_TRUE(planner.params().setParam("restriction_connect_from_last", value));
+    EXPECT_EQ(planner.params().getParam("restriction_keep_trees")->getValue(), value);
+    EXPECT_EQ(planner.params().getParam("restriction_connect_from_last")->getValue(), value);
+    certifyWith(planner, levels.back(), [](const ob::State* s) { return hypercubeValid(s, 8); });
+    planner.setProblemDefinition(problem(levels.back(), ones(8, 0.0), ones(8, 1.0)));
+    planner.setup();
+    ASSERT_EQ(planner.solve(60.0), ob::PlannerStatus::EXACT_SOLUTION)
+        << "value " << value << ": " << planner.failureReason();
+    auto path = planner.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
+    expectValidPath(*path, levels.back(), [](const ob::State* s) { return hypercubeValid(s, 8); });
+  }
+}
+
 TEST_F(QMPTest, ASolvedLevelWeightAboveOneGivesASolvedLevelFewerTurns) {
   // R1 < R2 with a full wall at y = 0.5 in R2: level 1 is solved at once,
   // level 2 never. The same seed and the same number of termination

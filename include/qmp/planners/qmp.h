@@ -77,6 +77,20 @@ struct QMPSettings {
   /// 0.95 halved the median of 0.8 (1.2 s against 1.9 s; 0.56 s against
   /// 1.4 s).
   double restrictionShare{0.95};
+  /// Beyond the paper: a new p_{k-1} keeps the restriction search's two
+  /// trees, and only its tube and share start over (false: the trees are
+  /// dropped and the search restarts from q^I_k and q^G_k, as sessions 2
+  /// to 4 built it). CPU medians (means) over seeds 1-96 with
+  /// restrictionConnectFromLast (session 5), dropped against kept: KUKA
+  /// 0.93 (1.13) and 0.79 (0.93) s, double L 0.10 (1.62) and 0.08 (1.61) s;
+  /// seeds 1-48: Baxter 0.50 (0.68) and 0.43 (0.62) s, snake 0.051
+  /// (0.082) and 0.050 (0.081) s.
+  bool restrictionKeepTrees{true};
+  /// The restriction's greedy connection steps from its newest node
+  /// (false: from the tree's nearest node at every step, one more
+  /// nearest-neighbour query per step). KUKA, seeds 1-96, trees kept:
+  /// median (mean) 0.79 (0.93) s against 0.81 (1.03) s.
+  bool restrictionConnectFromLast{true};
   /// What the share is a share of. Turns: growth calls, as session 2 built
   /// it. Work (default): the level's collision-check work since p_{k-1}
   /// arrived, counted as one per state checked plus OMPL's
