@@ -6,21 +6,25 @@
 # benchmarks/results/ablation/<variant>.*; a summary goes to stdout.
 #
 # Usage: benchmarks/ablation.sh [--runs N] [--time-limit S] [--qmp PATH]
+#                                [--only NAME]...
 #   --runs N        runs per variant (default 10)
 #   --time-limit S  seconds per run (default 30)
 #   --qmp PATH      the qmp executable (default: build/qmp)
+#   --only NAME     run only this variant (repeatable; names as printed)
 set -euo pipefail
 
 root="$(cd "$(dirname "$0")/.." && pwd)"
 runs=10
 time_limit=30
 qmp="$root/build/qmp"
+only=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --runs) runs="$2"; shift 2 ;;
     --time-limit) time_limit="$2"; shift 2 ;;
     --qmp) qmp="$2"; shift 2 ;;
-    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    --only) only+=("$2"); shift 2 ;;
+    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
     *) echo "ablation.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -41,6 +45,7 @@ variants=(
   "sparse-roadmap|$dl|connect_within_component=0"
   "restriction-share-of-turns|$dl|restriction_share_of=turns"
   "paper-queue|$dl|solved_level_weight=1"
+  "restriction-trees-dropped|$dl|restriction_keep_trees=0 restriction_connect_from_last=0"
   "paper|$dl|restriction_share=0 lift_path=0 connect=graph solved_level_weight=1"
   "auto-levels|benchmarks/double_l/double_l_auto.yaml|"
   "kuka-default|$kuka|"
@@ -48,6 +53,7 @@ variants=(
   "kuka-no-restriction-search|$kuka|restriction_share=0"
   "kuka-restriction-share-of-turns|$kuka|restriction_share_of=turns"
   "kuka-paper-queue|$kuka|solved_level_weight=1"
+  "kuka-restriction-trees-dropped|$kuka|restriction_keep_trees=0 restriction_connect_from_last=0"
   "kuka-paper|$kuka|restriction_share=0 lift_path=0 connect=graph solved_level_weight=1"
 )
 
@@ -55,8 +61,16 @@ cd "$root"
 out=benchmarks/results/ablation
 mkdir -p "$out"
 printf '%-32s %7s %16s\n' variant solved "median time [s]"
+wanted() {
+  [ ${#only[@]} -eq 0 ] && return 0
+  local o
+  for o in "${only[@]}"; do [ "$o" = "$1" ] && return 0; done
+  return 1
+}
+
 for v in "${variants[@]}"; do
   IFS='|' read -r name file params <<<"$v"
+  wanted "$name" || continue
   args=()
   for p in $params; do args+=(--param "$p"); done
   "$qmp" bench "$file" --planners qmp --runs "$runs" --time-limit "$time_limit" --seed 1 \

@@ -128,12 +128,26 @@ GraphPoint Level::sampleBundle() {
 
 // --- growing --------------------------------------------------------------
 
+namespace {
+constexpr double kTubePerEpsilon = 6.0;
+constexpr unsigned kMaxDoublings = 12;
+}  // namespace
+
+double Level::firstTube() const {
+  return settings_.restrictionTube >= 0.0 ? settings_.restrictionTube
+                                          : kTubePerEpsilon * settings_.epsilon;
+}
+
+std::size_t Level::doublingsToFullTube() const {
+  const double extent = lower_->si_->getMaximumExtent();
+  unsigned d = 0;
+  for (double tube = firstTube(); tube < extent && d < kMaxDoublings; tube *= 2.0) ++d;
+  return d;
+}
+
 void Level::growRestriction() {
   ++stats_.restrictionIterations;
-  constexpr double kTubePerEpsilon = 6.0;
-  constexpr unsigned kMaxDoublings = 12;
-  double tube = settings_.restrictionTube >= 0.0 ? settings_.restrictionTube
-                                                 : kTubePerEpsilon * settings_.epsilon;
+  double tube = firstTube();
   if (settings_.restrictionWiden > 0) {
     const auto doublings = std::min<std::size_t>(
         kMaxDoublings, restriction_->iterations() / settings_.restrictionWiden);
@@ -173,9 +187,13 @@ bool Level::restrictionsTurn() {
   // The share diminishes with the iterations spent over one p_{k-1}, as
   // the paper's path bias does with its samples: a p_{k-1} without a
   // section leaves the roadmap more and more of the level's turns.
+  std::size_t n = restriction_->iterations();
+  if (settings_.restrictionDecayAfterWidening && settings_.restrictionWiden > 0) {
+    const std::size_t full = settings_.restrictionWiden * doublingsToFullTube();
+    n = n > full ? n - full : 0;
+  }
   const double share =
-      settings_.restrictionShare /
-      (1.0 + static_cast<double>(restriction_->iterations()) / settings_.restrictionDecay);
+      settings_.restrictionShare / (1.0 + static_cast<double>(n) / settings_.restrictionDecay);
   if (!(share > 0.0)) return false;
   if (settings_.restrictionShareOf == ShareOf::Turns) return rng_.uniform01() < share;
   // By work: the roadmap goes once it is owed at least one unit of the

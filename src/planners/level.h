@@ -118,6 +118,10 @@ class Level {
   void resetRestriction();
   /// Whether this growth call goes to the restriction (restrictionShare).
   bool restrictionsTurn();
+  /// The restriction's first tube, and how often it doubles before it
+  /// spans the lower space (restrictionWiden iterations each).
+  double firstTube() const;
+  std::size_t doublingsToFullTube() const;
   void addRoadmapWork(double work) {
     roadmapWork_ += work;
     stats_.roadmapWork += work;

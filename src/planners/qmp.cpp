@@ -322,6 +322,10 @@ QMP::QMP(std::vector<ob::SpaceInformationPtr> levels, const std::string& name)
       "restriction_share",
       [this](double v) { settings_.restrictionShare = std::clamp(v, 0.0, 1.0); },
       [this] { return settings_.restrictionShare; });
+  p.declareParam<bool>(
+      "restriction_decay_after_widening",
+      [this](bool v) { settings_.restrictionDecayAfterWidening = v; },
+      [this] { return settings_.restrictionDecayAfterWidening; });
   p.declareParam<double>(
       "restriction_range",
       [this](double v) { settings_.restrictionRange = std::clamp(v, 1e-6, 1.0); },

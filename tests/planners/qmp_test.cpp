@@ -280,6 +280,39 @@ TEST_F(QMPTest, TheRestrictionShareIsAShareOfCheckWorkOrOfTurns) {
   EXPECT_THROW(planner.params().setParam("restriction_share_of", "time"), qmp::InputError);
 }
 
+TEST_F(QMPTest, TheShareDecaysOnlyOnceTheTubeIsFullWithDecayAfterWidening) {
+  // R1 < R2 with a full wall at y = 0.5: the restriction never connects.
+  // With a decay after one iteration the restriction's share of the work
+  // falls far below 0.5; counted from the full tube (which takes 5
+  // doublings of 100000 iterations here, more than the run has), it stays.
+  double workShare[2] = {0.0, 0.0};
+  for (int afterWidening = 0; afterWidening < 2; ++afterWidening) {
+    auto levels = std::vector<ob::SpaceInformationPtr>{
+        realLevel(1, [](const ob::State*) { return true; }),
+        realLevel(2, [](const ob::State* s) { return std::abs(coord(s, 1) - 0.5) > 0.02; })};
+    QMP planner(levels);
+    planner.setSeed(3);
+    planner.settings().liftPath = false;
+    ASSERT_TRUE(planner.params().setParam("restriction_share", "0.5"));
+    ASSERT_TRUE(planner.params().setParam("restriction_decay", "1"));
+    ASSERT_TRUE(planner.params().setParam("restriction_widen", "100000"));
+    ASSERT_TRUE(planner.params().setParam("restriction_decay_after_widening",
+                                          afterWidening ? "1" : "0"));
+    planner.setProblemDefinition(problem(levels.back(), {0.1, 0.1}, {0.9, 0.9}));
+    planner.setup();
+    int checks = 0;
+    const ob::PlannerTerminationCondition ptc([&checks] { return ++checks > 20000; });
+    ASSERT_EQ(planner.solve(ptc), ob::PlannerStatus::TIMEOUT);
+    const qmp::planners::LevelStats level2 = planner.levelStats()[1];
+    ASSERT_GT(level2.restrictionIterations, 0u);
+    ASSERT_LT(level2.restrictionIterations, 500000u);
+    workShare[afterWidening] =
+        level2.restrictionWork / (level2.restrictionWork + level2.roadmapWork);
+  }
+  EXPECT_LT(workShare[0], 0.1);
+  EXPECT_NEAR(workShare[1], 0.5, 0.02);
+}
+
 TEST_F(QMPTest, RestrictionShareZeroIsThePapersSamplingOnly) {
   auto levels = hypercube(5);
   QMP planner(levels);

@@ -109,6 +109,15 @@ struct QMPSettings {
   /// 5000 slowed the KUKA to 7.5 s, and no decay left a double L seed
   /// unsolved on a spurious sphere path.
   double restrictionDecay{20000.0};
+  /// The decay counts only the iterations after the tube has widened to
+  /// span the lower space, so a p_{k-1} keeps the full share while its
+  /// tube still widens (false, the default: from the first iteration).
+  /// Paired runs over seeds 1-96 (session 5), off against on: KUKA median
+  /// 0.84 against 0.61 s (mean 0.97 against 0.68 s, faster in 65 of 96);
+  /// double L median 0.093 against 0.080 s, but 1 against 3 runs
+  /// unsolved within 60 s, and 6 against 10 runs over 3 s: the double
+  /// L's slow runs need the level-2 roadmap's part.
+  bool restrictionDecayAfterWidening{false};
   /// Extension step of that search, as a fraction of M_k's maximum extent.
   double restrictionRange{0.05};
   /// Thickening of the restriction's base samples, in the lower space's
