@@ -14,10 +14,13 @@
 /// Level 1 is PRM (Algorithms 1 and 2); a level k > 1 samples
 /// SampleGraph(G_{k-1}) o Sample(C_k) (Algorithm 5).
 ///
-/// Options beyond the paper, each a parameter so both can be measured:
-/// the plain metric instead of the graph metric, straight-line connect
-/// (the default) instead of the paper's graph connect, and lifting the
-/// lower solution path (on by default).
+/// Options beyond the paper, each a parameter so both can be measured (see
+/// QMPSettings): straight-line connect (the default) instead of the
+/// paper's graph connect, the plain metric, lifting the lower solution
+/// path, an RRT-Connect search of the restriction of each level over the
+/// lower path (restriction_*), and a lower weight in the queue for solved
+/// levels. restriction_share=0 lift_path=0 connect=graph
+/// solved_level_weight=1 is the paper's algorithm.
 #pragma once
 
 #include <functional>
@@ -80,16 +83,17 @@ struct QMPSettings {
   /// Beyond the paper: a new p_{k-1} keeps the restriction search's two
   /// trees, and only its tube and share start over (false: the trees are
   /// dropped and the search restarts from q^I_k and q^G_k, as sessions 2
-  /// to 4 built it). CPU medians (means) over seeds 1-96 with
-  /// restrictionConnectFromLast (session 5), dropped against kept: KUKA
-  /// 0.93 (1.13) and 0.79 (0.93) s, double L 0.10 (1.62) and 0.08 (1.61) s;
-  /// seeds 1-48: Baxter 0.50 (0.68) and 0.43 (0.62) s, snake 0.051
-  /// (0.082) and 0.050 (0.081) s.
+  /// to 4 built it). Solve-time medians (means), session 5, with
+  /// restrictionConnectFromLast, both off against both on: KUKA, paired
+  /// runs over seeds 1-96, 0.87 (1.14) and 0.80 (1.00) s; unpaired, double
+  /// L (seeds 1-96) 0.10 (1.62) and 0.08 (1.61) s, Baxter (1-48) 0.50
+  /// (0.68) and 0.43 (0.62) s, snake (1-48) 0.051 (0.082) and 0.050
+  /// (0.081) s.
   bool restrictionKeepTrees{true};
   /// The restriction's greedy connection steps from its newest node
   /// (false: from the tree's nearest node at every step, one more
-  /// nearest-neighbour query per step). KUKA, seeds 1-96, trees kept:
-  /// median (mean) 0.79 (0.93) s against 0.81 (1.03) s.
+  /// nearest-neighbour query per step). KUKA, seeds 1-96, trees kept,
+  /// unpaired: median (mean) 0.79 (0.93) s against 0.81 (1.03) s.
   bool restrictionConnectFromLast{true};
   /// What the share is a share of. Turns: growth calls, as session 2 built
   /// it. Work (default): the level's collision-check work since p_{k-1}
