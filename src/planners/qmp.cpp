@@ -343,8 +343,7 @@ QMP::QMP(std::vector<ob::SpaceInformationPtr> levels, const std::string& name)
       "restriction_keep_trees", [this](bool v) { settings_.restrictionKeepTrees = v; },
       [this] { return settings_.restrictionKeepTrees; });
   p.declareParam<bool>(
-      "restriction_connect_from_last",
-      [this](bool v) { settings_.restrictionConnectFromLast = v; },
+      "restriction_connect_from_last", [this](bool v) { settings_.restrictionConnectFromLast = v; },
       [this] { return settings_.restrictionConnectFromLast; });
   p.declareParam<double>(
       "solved_level_weight", [this](double v) { settings_.solvedLevelWeight = std::max(1e-6, v); },

@@ -296,8 +296,8 @@ TEST_F(QMPTest, TheShareDecaysOnlyOnceTheTubeIsFullWithDecayAfterWidening) {
     ASSERT_TRUE(planner.params().setParam("restriction_share", "0.5"));
     ASSERT_TRUE(planner.params().setParam("restriction_decay", "1"));
     ASSERT_TRUE(planner.params().setParam("restriction_widen", "100000"));
-    ASSERT_TRUE(planner.params().setParam("restriction_decay_after_widening",
-                                          afterWidening ? "1" : "0"));
+    ASSERT_TRUE(
+        planner.params().setParam("restriction_decay_after_widening", afterWidening ? "1" : "0"));
     planner.setProblemDefinition(problem(levels.back(), {0.1, 0.1}, {0.9, 0.9}));
     planner.setup();
     int checks = 0;
