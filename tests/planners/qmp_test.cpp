@@ -243,31 +243,45 @@ TEST_F(QMPTest, ASolvedLevelWeightAboveOneGivesASolvedLevelFewerTurns) {
   EXPECT_LT(share[1], share[0] / 4) << "weighed: " << share[1] << ", paper: " << share[0];
 }
 
+namespace {
+
+/// R1 < R2 with a full wall at y = 0.5 in R2: level 1 is solved at once,
+/// and level 2's restriction never connects, so the split between it and
+/// the roadmap runs all along. Solves (without lifting, seed 3) with these
+/// parameters for 20000 termination checks; returns level 2's statistics.
+qmp::planners::LevelStats wallLevel2(
+    const std::vector<std::pair<std::string, std::string>>& params) {
+  auto levels = std::vector<ob::SpaceInformationPtr>{
+      realLevel(1, [](const ob::State*) { return true; }),
+      realLevel(2, [](const ob::State* s) { return std::abs(coord(s, 1) - 0.5) > 0.02; })};
+  QMP planner(levels);
+  planner.setSeed(3);
+  planner.settings().liftPath = false;
+  for (const auto& [key, value] : params) EXPECT_TRUE(planner.params().setParam(key, value)) << key;
+  planner.setProblemDefinition(problem(levels.back(), {0.1, 0.1}, {0.9, 0.9}));
+  planner.setup();
+  int checks = 0;
+  const ob::PlannerTerminationCondition ptc([&checks] { return ++checks > 20000; });
+  EXPECT_EQ(planner.solve(ptc), ob::PlannerStatus::TIMEOUT);
+  return planner.levelStats()[1];
+}
+
+double restrictionWorkShare(const qmp::planners::LevelStats& level) {
+  return level.restrictionWork / (level.restrictionWork + level.roadmapWork);
+}
+
+}  // namespace
+
 TEST_F(QMPTest, TheRestrictionShareIsAShareOfCheckWorkOrOfTurns) {
-  // R1 < R2 with a full wall at y = 0.5 in R2: the restriction never
-  // connects, so the split between it and the roadmap runs all along.
   // By work (the default) the restriction does half of the level's check
   // work; by turns it takes half of the level's growth calls.
   for (const std::string of : {"work", "turns"}) {
-    auto levels = std::vector<ob::SpaceInformationPtr>{
-        realLevel(1, [](const ob::State*) { return true; }),
-        realLevel(2, [](const ob::State* s) { return std::abs(coord(s, 1) - 0.5) > 0.02; })};
-    QMP planner(levels);
-    planner.setSeed(3);
-    planner.settings().liftPath = false;
-    ASSERT_TRUE(planner.params().setParam("restriction_share", "0.5"));
-    ASSERT_TRUE(planner.params().setParam("restriction_decay", "1e12"));
-    ASSERT_TRUE(planner.params().setParam("restriction_share_of", of));
-    EXPECT_EQ(planner.params().getParam("restriction_share_of")->getValue(), of);
-    planner.setProblemDefinition(problem(levels.back(), {0.1, 0.1}, {0.9, 0.9}));
-    planner.setup();
-    int checks = 0;
-    const ob::PlannerTerminationCondition ptc([&checks] { return ++checks > 20000; });
-    ASSERT_EQ(planner.solve(ptc), ob::PlannerStatus::TIMEOUT);
-    const qmp::planners::LevelStats level2 = planner.levelStats()[1];
+    const qmp::planners::LevelStats level2 = wallLevel2({{"restriction_share", "0.5"},
+                                                         {"restriction_decay", "1e12"},
+                                                         {"restriction_share_of", of}});
     ASSERT_GT(level2.samples, 0u);
     ASSERT_GT(level2.restrictionIterations, 0u);
-    const double workShare = level2.restrictionWork / (level2.restrictionWork + level2.roadmapWork);
+    const double workShare = restrictionWorkShare(level2);
     const double turnShare = static_cast<double>(level2.restrictionIterations) /
                              static_cast<double>(level2.restrictionIterations + level2.samples);
     if (of == "work") {
@@ -281,33 +295,19 @@ TEST_F(QMPTest, TheRestrictionShareIsAShareOfCheckWorkOrOfTurns) {
 }
 
 TEST_F(QMPTest, TheShareDecaysOnlyOnceTheTubeIsFullWithDecayAfterWidening) {
-  // R1 < R2 with a full wall at y = 0.5: the restriction never connects.
   // With a decay after one iteration the restriction's share of the work
   // falls far below 0.5; counted from the full tube (which takes 5
   // doublings of 100000 iterations here, more than the run has), it stays.
   double workShare[2] = {0.0, 0.0};
   for (int afterWidening = 0; afterWidening < 2; ++afterWidening) {
-    auto levels = std::vector<ob::SpaceInformationPtr>{
-        realLevel(1, [](const ob::State*) { return true; }),
-        realLevel(2, [](const ob::State* s) { return std::abs(coord(s, 1) - 0.5) > 0.02; })};
-    QMP planner(levels);
-    planner.setSeed(3);
-    planner.settings().liftPath = false;
-    ASSERT_TRUE(planner.params().setParam("restriction_share", "0.5"));
-    ASSERT_TRUE(planner.params().setParam("restriction_decay", "1"));
-    ASSERT_TRUE(planner.params().setParam("restriction_widen", "100000"));
-    ASSERT_TRUE(
-        planner.params().setParam("restriction_decay_after_widening", afterWidening ? "1" : "0"));
-    planner.setProblemDefinition(problem(levels.back(), {0.1, 0.1}, {0.9, 0.9}));
-    planner.setup();
-    int checks = 0;
-    const ob::PlannerTerminationCondition ptc([&checks] { return ++checks > 20000; });
-    ASSERT_EQ(planner.solve(ptc), ob::PlannerStatus::TIMEOUT);
-    const qmp::planners::LevelStats level2 = planner.levelStats()[1];
+    const qmp::planners::LevelStats level2 =
+        wallLevel2({{"restriction_share", "0.5"},
+                    {"restriction_decay", "1"},
+                    {"restriction_widen", "100000"},
+                    {"restriction_decay_after_widening", afterWidening ? "1" : "0"}});
     ASSERT_GT(level2.restrictionIterations, 0u);
     ASSERT_LT(level2.restrictionIterations, 500000u);
-    workShare[afterWidening] =
-        level2.restrictionWork / (level2.restrictionWork + level2.roadmapWork);
+    workShare[afterWidening] = restrictionWorkShare(level2);
   }
   EXPECT_LT(workShare[0], 0.1);
   EXPECT_NEAR(workShare[1], 0.5, 0.02);
