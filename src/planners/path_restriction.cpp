@@ -44,23 +44,20 @@ std::size_t PathRestriction::addNode(const ob::State* q, std::size_t parent, dou
   return i;
 }
 
-void PathRestriction::reset(const ob::State* start, const ob::State* goal) {
-  count_ = 0;
-  iterations_ = 0;
-  work_ = 0.0;
-  reach_[0] = 0.0;
-  reach_[1] = 1.0;
-  for (auto& tree : trees_) tree->clear();
-  addNode(start, kQuery, 0.0, 0);
-  addNode(goal, kQuery, 1.0, 1);
-  grow_ = 0;
-}
-
 void PathRestriction::rebase() {
   iterations_ = 0;
   work_ = 0.0;
   reach_[0] = 0.0;
   reach_[1] = 1.0;
+}
+
+void PathRestriction::reset(const ob::State* start, const ob::State* goal) {
+  rebase();
+  count_ = 0;
+  for (auto& tree : trees_) tree->clear();
+  addNode(start, kQuery, 0.0, 0);
+  addNode(goal, kQuery, 1.0, 1);
+  grow_ = 0;
 }
 
 PathRestriction::Extension PathRestriction::extend(int tree, const ob::State* target,
