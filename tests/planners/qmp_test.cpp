@@ -3,6 +3,7 @@
 // tests/problem.
 #include <cmath>
 #include <set>
+#include <string>
 
 #include <gtest/gtest.h>
 #include <ompl/base/goals/GoalState.h>
@@ -122,6 +123,20 @@ void certifyWith(QMP& planner, const ob::SpaceInformationPtr& si,
 
 std::vector<double> ones(unsigned n, double v) { return std::vector<double>(n, v); }
 
+/// Certifies at 1 mm, solves the n-D hypercube from all 0 to all 1 within
+/// `seconds` and checks the path; `what` names the case in a failure.
+void expectSolvesHypercube(QMP& planner, const std::vector<ob::SpaceInformationPtr>& levels,
+                           unsigned n, double seconds, const std::string& what) {
+  const auto valid = [n](const ob::State* s) { return hypercubeValid(s, n); };
+  certifyWith(planner, levels.back(), valid);
+  planner.setProblemDefinition(problem(levels.back(), ones(n, 0.0), ones(n, 1.0)));
+  planner.setup();
+  ASSERT_EQ(planner.solve(seconds), ob::PlannerStatus::EXACT_SOLUTION)
+      << what << ": " << planner.failureReason();
+  auto path = planner.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
+  expectValidPath(*path, levels.back(), valid);
+}
+
 class QuietOmpl : public ::testing::Test {
  protected:
   void SetUp() override { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); }
@@ -134,17 +149,10 @@ using QMPTest = QuietOmpl;
 TEST_F(QMPTest, SolvesHypercube10InFiveOfFiveSeedsWithValidPaths) {
   for (unsigned seed = 1; seed <= 5; ++seed) {
     auto levels = hypercube(10);
-    auto top = levels.back();
     QMP planner(levels);
     planner.setSeed(seed);
-    certifyWith(planner, top, [](const ob::State* s) { return hypercubeValid(s, 10); });
-    planner.setProblemDefinition(problem(top, ones(10, 0.0), ones(10, 1.0)));
-    planner.setup();
-    const auto status = planner.solve(30.0);
-    ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION)
-        << "seed " << seed << ": " << planner.failureReason();
-    auto path = planner.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
-    expectValidPath(*path, top, [](const ob::State* s) { return hypercubeValid(s, 10); });
+    ASSERT_NO_FATAL_FAILURE(
+        expectSolvesHypercube(planner, levels, 10, 30.0, "seed " + std::to_string(seed)));
   }
 }
 
@@ -157,13 +165,8 @@ TEST_F(QMPTest, SolvesHypercube6WithoutPathLiftingWithTheGraphOrPlainMetricAndCo
     planner.params().setParam("connect", "graph");  // the paper's connect
     if (variant >= 1) planner.params().setParam("metric", "plain");
     if (variant >= 2) planner.params().setParam("connect", "straight");
-    certifyWith(planner, levels.back(), [](const ob::State* s) { return hypercubeValid(s, 6); });
-    planner.setProblemDefinition(problem(levels.back(), ones(6, 0.0), ones(6, 1.0)));
-    planner.setup();
-    ASSERT_EQ(planner.solve(60.0), ob::PlannerStatus::EXACT_SOLUTION)
-        << "variant " << variant << ": " << planner.failureReason();
-    auto path = planner.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
-    expectValidPath(*path, levels.back(), [](const ob::State* s) { return hypercubeValid(s, 6); });
+    ASSERT_NO_FATAL_FAILURE(
+        expectSolvesHypercube(planner, levels, 6, 60.0, "variant " + std::to_string(variant)));
   }
 }
 
@@ -177,12 +180,7 @@ TEST_F(QMPTest, TheRestrictionSearchAloneLiftsANonSpuriousLowerPath) {
   planner.settings().liftPath = false;
   ASSERT_TRUE(planner.params().setParam("restriction_share", "1"));
   ASSERT_TRUE(planner.params().setParam("restriction_decay", "1e12"));  // no decay
-  certifyWith(planner, levels.back(), [](const ob::State* s) { return hypercubeValid(s, 6); });
-  planner.setProblemDefinition(problem(levels.back(), ones(6, 0.0), ones(6, 1.0)));
-  planner.setup();
-  ASSERT_EQ(planner.solve(60.0), ob::PlannerStatus::EXACT_SOLUTION) << planner.failureReason();
-  auto path = planner.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
-  expectValidPath(*path, levels.back(), [](const ob::State* s) { return hypercubeValid(s, 6); });
+  ASSERT_NO_FATAL_FAILURE(expectSolvesHypercube(planner, levels, 6, 60.0, "restriction alone"));
   const auto stats = planner.levelStats();
   EXPECT_EQ(stats.front().restrictionIterations, 0u);  // level 1 has no lower path
   for (std::size_t k = 1; k < stats.size(); ++k) {
@@ -203,13 +201,7 @@ TEST_F(QMPTest, SolvesHypercube8WithTheRestrictionsTreesKeptOrDroppedAndEitherCo
     ASSERT_TRUE(planner.params().setParam("restriction_connect_from_last", value));
     EXPECT_EQ(planner.params().getParam("restriction_keep_trees")->getValue(), value);
     EXPECT_EQ(planner.params().getParam("restriction_connect_from_last")->getValue(), value);
-    certifyWith(planner, levels.back(), [](const ob::State* s) { return hypercubeValid(s, 8); });
-    planner.setProblemDefinition(problem(levels.back(), ones(8, 0.0), ones(8, 1.0)));
-    planner.setup();
-    ASSERT_EQ(planner.solve(60.0), ob::PlannerStatus::EXACT_SOLUTION)
-        << "value " << value << ": " << planner.failureReason();
-    auto path = planner.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
-    expectValidPath(*path, levels.back(), [](const ob::State* s) { return hypercubeValid(s, 8); });
+    ASSERT_NO_FATAL_FAILURE(expectSolvesHypercube(planner, levels, 8, 60.0, "value " + value));
   }
 }
 
