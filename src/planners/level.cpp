@@ -156,10 +156,14 @@ void Level::growRestriction() {
   const auto baseAt = [this](double s, ob::State* base) {
     lower_->graph_.pointState(lowerPathPoint(s * lower_->pathLength_), base);
   };
+  // Approximate nearest nodes only once the tube spans the lower space.
+  const bool full =
+      settings_.restrictionWiden > 0 &&
+      restriction_->iterations() >= settings_.restrictionWiden * doublingsToFullTube();
   const double before = restriction_->work();
-  const bool connected =
-      restriction_->iterate(baseAt, tube, settings_.restrictionRange * si_->getMaximumExtent(),
-                            settings_.restrictionConnectFromLast);
+  const bool connected = restriction_->iterate(
+      baseAt, tube, settings_.restrictionRange * si_->getMaximumExtent(),
+      settings_.restrictionConnectFromLast, full ? settings_.restrictionApproximateNN : 0.0);
   stats_.restrictionWork += restriction_->work() - before;
   if (!connected) return;
   ++stats_.restrictionConnected;

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
+#include <ompl/datastructures/NearestNeighborsSqrtApprox.h>
 
 #include "qmp/spaces/sampling.h"
 
@@ -19,11 +20,14 @@ PathRestriction::PathRestriction(ob::SpaceInformationPtr si, ob::SpaceInformatio
       qNew_(si_->getStateSpace()),
       base_(lowerSi_->getStateSpace()),
       fibre_(quotient_.fibre()) {
-  for (auto& tree : trees_) {
-    tree = std::make_shared<ompl::NearestNeighborsGNATNoThreadSafety<std::size_t>>();
-    tree->setDistanceFunction([this](const std::size_t& a, const std::size_t& b) {
-      return si_->distance(state(a), state(b));
-    });
+  const auto distance = [this](const std::size_t& a, const std::size_t& b) {
+    return si_->distance(state(a), state(b));
+  };
+  for (int t = 0; t < 2; ++t) {
+    trees_[t] = std::make_shared<ompl::NearestNeighborsGNATNoThreadSafety<std::size_t>>();
+    approxTrees_[t] = std::make_shared<ompl::NearestNeighborsSqrtApprox<std::size_t>>();
+    trees_[t]->setDistanceFunction(distance);
+    approxTrees_[t]->setDistanceFunction(distance);
   }
 }
 
@@ -40,6 +44,7 @@ std::size_t PathRestriction::addNode(const ob::State* q, std::size_t parent, dou
   parent_[i] = parent;
   s_[i] = s;
   trees_[tree]->add(i);
+  approxTrees_[tree]->add(i);
   reach_[tree] = tree == 0 ? std::max(reach_[0], s) : std::min(reach_[1], s);
   return i;
 }
@@ -54,7 +59,10 @@ void PathRestriction::rebase() {
 void PathRestriction::reset(const ob::State* start, const ob::State* goal) {
   rebase();
   count_ = 0;
-  for (auto& tree : trees_) tree->clear();
+  for (int t = 0; t < 2; ++t) {
+    trees_[t]->clear();
+    approxTrees_[t]->clear();
+  }
   addNode(start, kQuery, 0.0, 0);
   addNode(goal, kQuery, 1.0, 1);
   grow_ = 0;
@@ -64,7 +72,11 @@ PathRestriction::Extension PathRestriction::extend(int tree, const ob::State* ta
                                                    double sTarget, std::size_t& added,
                                                    std::size_t from) {
   query_ = target;
-  const std::size_t near = from != kQuery ? from : trees_[tree]->nearest(kQuery);
+  std::size_t near = from;
+  if (near == kQuery) {
+    const bool approximate = approximateNN_ > 0.0 && rng_.uniform01() < approximateNN_;
+    near = (approximate ? approxTrees_[tree] : trees_[tree])->nearest(kQuery);
+  }
   const double d = si_->distance(state(near), target);
   double f = 1.0;
   if (d > range_) f = range_ / d;
@@ -82,9 +94,10 @@ PathRestriction::Extension PathRestriction::extend(int tree, const ob::State* ta
   return f < 1.0 ? Extension::Advanced : Extension::Reached;
 }
 
-bool PathRestriction::iterate(const BaseAt& baseAt, double tube, double range,
-                              bool connectFromLast) {
+bool PathRestriction::iterate(const BaseAt& baseAt, double tube, double range, bool connectFromLast,
+                              double approximateNN) {
   range_ = range;
+  approximateNN_ = approximateNN;
   ++iterations_;
   const double s = rng_.uniform01();
   baseAt(s, base_.get());

@@ -48,8 +48,12 @@ class PathRestriction {
   /// connection of the other tree. That connection steps from its newest
   /// node if `connectFromLast` (as RRT-Connect's CONNECT is usually
   /// written), or from the nearest node of the tree at every step (a
-  /// nearest-neighbour query each). True once the trees meet.
-  bool iterate(const BaseAt& baseAt, double tube, double range, bool connectFromLast = true);
+  /// nearest-neighbour query each). With probability `approximateNN`
+  /// a nearest-node query is answered by OMPL's NearestNeighborsSqrtApprox
+  /// (the nearest of about sqrt(n) of the tree's nodes) instead of
+  /// exactly. True once the trees meet.
+  bool iterate(const BaseAt& baseAt, double tube, double range, bool connectFromLast = true,
+               double approximateNN = 0.0);
 
   /// After iterate() returned true: the states strictly between start and
   /// goal, in order, with their path parameter s.
@@ -79,7 +83,9 @@ class PathRestriction {
   std::vector<std::size_t> parent_;
   std::vector<double> s_;
   std::size_t count_{0};
-  std::shared_ptr<ompl::NearestNeighbors<std::size_t>> trees_[2];
+  std::shared_ptr<ompl::NearestNeighbors<std::size_t>> trees_[2];        // exact (GNAT)
+  std::shared_ptr<ompl::NearestNeighbors<std::size_t>> approxTrees_[2];  // the same nodes
+  double approximateNN_{0.0};
   double range_{0.0};
   double reach_[2]{0.0, 1.0};
   std::size_t iterations_{0};

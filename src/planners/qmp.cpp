@@ -331,6 +331,10 @@ QMP::QMP(std::vector<ob::SpaceInformationPtr> levels, const std::string& name)
       [this](double v) { settings_.restrictionRange = std::clamp(v, 1e-6, 1.0); },
       [this] { return settings_.restrictionRange; });
   p.declareParam<double>(
+      "restriction_approximate_nn",
+      [this](double v) { settings_.restrictionApproximateNN = std::clamp(v, 0.0, 1.0); },
+      [this] { return settings_.restrictionApproximateNN; });
+  p.declareParam<double>(
       "restriction_tube", [this](double v) { settings_.restrictionTube = v; },
       [this] { return settings_.restrictionTube; });
   p.declareParam<double>(

@@ -3,6 +3,7 @@
 // being y, the lower path p_1 the segment x = 0.1 .. 0.9.
 #include <cmath>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -92,20 +93,27 @@ TEST(PathRestriction, RebaseKeepsBothTreesAndRestartsTheCountsWhileResetDropsThe
   EXPECT_EQ(r.iterations(), 0u);
 }
 
-TEST(PathRestriction, BothConnectionRulesJoinTheTreesWithStepsOfAtMostTheRange) {
-  // Free space: whichever node the greedy connection steps from, the trees
-  // meet, and the section runs from start to goal in steps of at most the
-  // range (0.05 of the extent, sqrt 2).
-  for (const bool fromLast : {true, false}) {
+TEST(PathRestriction, EveryConnectionRuleJoinsTheTreesWithStepsOfAtMostTheRange) {
+  // Free space: whichever node the greedy connection steps from, and with
+  // exact or approximate nearest nodes, the trees meet, and the section
+  // runs from start to goal in steps of at most the range (0.05 of the
+  // extent, sqrt 2).
+  struct Rule {
+    bool fromLast;
+    double approximateNN;
+  };
+  for (const Rule rule : {Rule{true, 0.0}, Rule{false, 0.0}, Rule{true, 1.0}, Rule{false, 0.5}}) {
+    const std::string name = "from last: " + std::to_string(rule.fromLast) +
+                             ", approximate: " + std::to_string(rule.approximateNN);
     RestrictionFixture f([](const ob::State*) { return true; });
     PathRestriction& r = f.restriction();
     r.reset(f.start(), f.goal());
     const double range = 0.05 * f.upper()->getMaximumExtent();
     bool connected = false;
-    for (int i = 0; i < 100 && !connected; ++i) {
-      connected = r.iterate(f.baseAt(), 0.0, range, fromLast);
+    for (int i = 0; i < 400 && !connected; ++i) {
+      connected = r.iterate(f.baseAt(), 0.0, range, rule.fromLast, rule.approximateNN);
     }
-    ASSERT_TRUE(connected) << "from last: " << fromLast;
+    ASSERT_TRUE(connected) << name;
     std::vector<const ob::State*> states;
     std::vector<double> s;
     r.solution(states, s);
@@ -113,10 +121,11 @@ TEST(PathRestriction, BothConnectionRulesJoinTheTreesWithStepsOfAtMostTheRange) 
     states.insert(states.begin(), f.start());
     states.push_back(f.goal());
     // At least the straight line's length in steps of at most the range.
-    EXPECT_GE(states.size(), 2 + static_cast<std::size_t>(std::floor(std::sqrt(1.28) / range)));
+    EXPECT_GE(states.size(), 2 + static_cast<std::size_t>(std::floor(std::sqrt(1.28) / range)))
+        << name;
     for (std::size_t i = 0; i + 1 < states.size(); ++i) {
       EXPECT_LE(f.upper()->distance(states[i], states[i + 1]), range + 1e-9)
-          << "from last: " << fromLast << ", step " << i;
+          << name << ", step " << i;
     }
   }
 }

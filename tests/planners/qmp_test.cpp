@@ -205,6 +205,21 @@ TEST_F(QMPTest, SolvesHypercube8WithTheRestrictionsTreesKeptOrDroppedAndEitherCo
   }
 }
 
+TEST_F(QMPTest, SolvesHypercube8WithExactOrApproximateNearestNodesInAFullTube) {
+  // A first tube as wide as the lower space makes every iteration of the
+  // restriction one with a full tube: 0 (exact nearest nodes only) and 1
+  // (approximate only) both solve, with valid paths, and read back.
+  for (const std::string value : {"0", "1"}) {
+    auto levels = hypercube(8);
+    QMP planner(levels);
+    planner.setSeed(5);
+    ASSERT_TRUE(planner.params().setParam("restriction_approximate_nn", value));
+    ASSERT_TRUE(planner.params().setParam("restriction_tube", "100"));
+    EXPECT_EQ(planner.params().getParam("restriction_approximate_nn")->getValue(), value);
+    ASSERT_NO_FATAL_FAILURE(expectSolvesHypercube(planner, levels, 8, 60.0, "value " + value));
+  }
+}
+
 TEST_F(QMPTest, ASolvedLevelWeightAboveOneGivesASolvedLevelFewerTurns) {
   // R1 < R2 with a full wall at y = 0.5 in R2: level 1 is solved at once,
   // level 2 never. The same seed and the same number of termination

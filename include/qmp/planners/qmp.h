@@ -124,6 +124,19 @@ struct QMPSettings {
   bool restrictionDecayAfterWidening{false};
   /// Extension step of that search, as a fraction of M_k's maximum extent.
   double restrictionRange{0.05};
+  /// Once the tube spans the lower space (after restrictionWiden times its
+  /// doublings), the probability that a nearest-node query of that search
+  /// is approximate: the nearest of about sqrt(n) of the tree's nodes
+  /// (OMPL's NearestNeighborsSqrtApprox) instead of the nearest (GNAT).
+  /// 0 is session 5's search. Paired runs (session 6), 0 against 0.5:
+  /// double L (seeds 1-96) median 0.089 against 0.088 s, mean 1.44
+  /// against 0.59 s, slowest 60 s (unsolved) against 25 s: in its slow runs
+  /// the exact nearest nodes are the blocked ones on either side of the
+  /// hole; KUKA median 0.78 against 0.77 s, mean 0.92 against 0.94 s;
+  /// Baxter and the snake never reach a full tube there. 1 cut the double
+  /// L's mean to 0.51 s but doubled the KUKA's slow runs (slowest 2.9
+  /// against 6.2 s); 0.5 from the first iteration slowed the KUKA to 1.15 s.
+  double restrictionApproximateNN{0.5};
   /// Thickening of the restriction's base samples, in the lower space's
   /// units (negative: 6 epsilon, so 0.06 for free-floating robots and 0.6
   /// rad for fixed-base arms with the paper's epsilon).
