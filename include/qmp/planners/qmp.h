@@ -133,7 +133,7 @@ struct QMPSettings {
   /// against 0.59 s, slowest 60 s (unsolved) against 25 s: in its slow runs
   /// the exact nearest nodes are the blocked ones on either side of the
   /// hole; KUKA median 0.78 against 0.77 s, mean 0.92 against 0.94 s;
-  /// Baxter and the snake never reach a full tube there. 1 cut the double
+  /// Baxter's and the snake's runs (seeds 1-48) did not change. 1 cut the double
   /// L's mean to 0.51 s but doubled the KUKA's slow runs (slowest 2.9
   /// against 6.2 s); 0.5 from the first iteration slowed the KUKA to 1.15 s.
   double restrictionApproximateNN{0.5};
