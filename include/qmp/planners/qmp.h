@@ -130,12 +130,12 @@ struct QMPSettings {
   /// (OMPL's NearestNeighborsSqrtApprox) instead of the nearest (GNAT).
   /// 0 is session 5's search. Paired runs (session 6), 0 against 0.5:
   /// double L (seeds 1-96) median 0.089 against 0.088 s, mean 1.44
-  /// against 0.59 s, slowest 60 s (unsolved) against 25 s: in its slow runs
-  /// the exact nearest nodes are the blocked ones on either side of the
-  /// hole; KUKA median 0.78 against 0.77 s, mean 0.92 against 0.94 s;
-  /// Baxter's and the snake's runs (seeds 1-48) did not change. 1 cut the double
-  /// L's mean to 0.51 s but doubled the KUKA's slow runs (slowest 2.9
-  /// against 6.2 s); 0.5 from the first iteration slowed the KUKA to 1.15 s.
+  /// against 0.59 s, slowest 60 s (unsolved) against 25 s (in a slow run
+  /// of session 5 the trees stalled on either side of the hole); KUKA
+  /// median 0.78 against 0.77 s, mean 0.92 against 0.94 s; Baxter's and
+  /// the snake's runs (seeds 1-48) did not change. 1 cut the double L's
+  /// mean to 0.51 s but doubled the KUKA's slow runs (slowest 2.9 against
+  /// 6.2 s); 0.5 from the first iteration slowed the KUKA to 1.15 s.
   double restrictionApproximateNN{0.5};
   /// Thickening of the restriction's base samples, in the lower space's
   /// units (negative: 6 epsilon, so 0.06 for free-floating robots and 0.6
