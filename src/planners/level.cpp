@@ -138,11 +138,11 @@ double Level::firstTube() const {
                                           : kTubePerEpsilon * settings_.epsilon;
 }
 
-std::size_t Level::doublingsToFullTube() const {
+std::size_t Level::iterationsToFullTube() const {
   const double extent = lower_->si_->getMaximumExtent();
-  unsigned d = 0;
+  std::size_t d = 0;
   for (double tube = firstTube(); tube < extent && d < kMaxDoublings; tube *= 2.0) ++d;
-  return d;
+  return settings_.restrictionWiden * d;
 }
 
 void Level::growRestriction() {
@@ -158,8 +158,7 @@ void Level::growRestriction() {
   };
   // Approximate nearest nodes only once the tube spans the lower space.
   const bool full =
-      settings_.restrictionWiden > 0 &&
-      restriction_->iterations() >= settings_.restrictionWiden * doublingsToFullTube();
+      settings_.restrictionWiden > 0 && restriction_->iterations() >= iterationsToFullTube();
   const double before = restriction_->work();
   const bool connected = restriction_->iterate(
       baseAt, tube, settings_.restrictionRange * si_->getMaximumExtent(),
@@ -193,7 +192,7 @@ bool Level::restrictionsTurn() {
   // section leaves the roadmap more and more of the level's turns.
   std::size_t n = restriction_->iterations();
   if (settings_.restrictionDecayAfterWidening && settings_.restrictionWiden > 0) {
-    const std::size_t full = settings_.restrictionWiden * doublingsToFullTube();
+    const std::size_t full = iterationsToFullTube();
     n = n > full ? n - full : 0;
   }
   const double share =

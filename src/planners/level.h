@@ -118,10 +118,10 @@ class Level {
   void resetRestriction();
   /// Whether this growth call goes to the restriction (restrictionShare).
   bool restrictionsTurn();
-  /// The restriction's first tube, and how often it doubles before it
-  /// spans the lower space (restrictionWiden iterations each).
+  /// The restriction's first tube, and the iterations over one p_{k-1}
+  /// after which it spans the lower space (restrictionWiden per doubling).
   double firstTube() const;
-  std::size_t doublingsToFullTube() const;
+  std::size_t iterationsToFullTube() const;
   void addRoadmapWork(double work) {
     roadmapWork_ += work;
     stats_.roadmapWork += work;
