@@ -1,4 +1,4 @@
-# The browser viewer of `qmp view` (issue 5): three.js from the npm registry,
+# The browser viewer of `qmp view`: three.js from the npm registry,
 # bundled with viewer/src by esbuild and compiled into qmp as string
 # literals, so that qmp writes pages that open offline.
 #

@@ -1,4 +1,4 @@
-# Browser tests of the viewer (issue 5): pages written by `qmp view`, opened
+# Browser tests of the viewer: pages written by `qmp view`, opened
 # in Debian's headless chromium through playwright-core. The test skips
 # (exit 77) where /usr/bin/chromium is not installed.
 if(NOT QMP_VIEWER_ENABLED)
