@@ -15,6 +15,7 @@
 #include "qmp/problem/certify.h"
 #include "qmp/problem/spec_cfg.h"
 #include "qmp/problem/spec_yaml.h"
+#include "qmp/problem/state_check.h"
 #include "qmp/robot/package_path.h"
 #include "qmp/robot/srdf.h"
 #include "qmp/robot/subset.h"
@@ -512,16 +513,8 @@ Problem buildProblem(const ProblemSpec& spec, const BuildOptions& options) {
     }
     ob::ScopedState<> s(fullSi->getStateSpace());
     s = v;
-    if (!fullSi->satisfiesBounds(s.get())) {
-      fail(spec, which, "outside the bounds of the base or the joint limits");
-    }
-    const auto* checker =
-        dynamic_cast<const detail::LevelValidityChecker*>(fullSi->getStateValidityChecker().get());
-    const auto contacts = checker->contacts(s.get());
-    if (!contacts.empty()) {
-      std::string msg = "in collision: " + collision::describe(contacts.front());
-      if (contacts.size() > 1) msg += " (and " + std::to_string(contacts.size() - 1) + " more)";
-      fail(spec, which, msg);
+    if (const std::string why = stateProblem(*fullSi, s.get()); !why.empty()) {
+      fail(spec, which, why);
     }
     return v;
   };

@@ -43,8 +43,7 @@ Level makeLevel(const BuiltinLevel& spec) {
   return level;
 }
 
-std::function<Certificate(const ompl::geometric::PathGeometric&)> makeBuiltinCertifier(
-    const BuiltinLevel& full, double fineResolution) {
+Certifier makeBuiltinCertifier(const BuiltinLevel& full, double fineResolution) {
   return makeCertifier(makeSpaceInformation(full, fineResolution));
 }
 

@@ -44,8 +44,7 @@ Level makeLevel(const BuiltinLevel& spec);
 
 /// The shared certifier (certify.h) on a SpaceInformation of its own, on the
 /// full robot's space, checking segments at `fineResolution`.
-std::function<Certificate(const ompl::geometric::PathGeometric&)> makeBuiltinCertifier(
-    const BuiltinLevel& full, double fineResolution);
+Certifier makeBuiltinCertifier(const BuiltinLevel& full, double fineResolution);
 
 /// Shortest signed angle from a to b, in [-pi, pi].
 double angleDifference(double a, double b);

@@ -16,8 +16,8 @@ namespace qmp::problem {
 /// `fine` is a SpaceInformation of the full robot's space whose motion
 /// validator is a collision::DisplacementMotionValidator at the
 /// certificate's resolution (its own checker, so certification never
-/// shares scratch with planning).
-std::function<Certificate(const ompl::geometric::PathGeometric&)> makeCertifier(
-    ompl::base::SpaceInformationPtr fine);
+/// shares scratch with planning). The certifier checks the stop condition
+/// it is given before each segment.
+Certifier makeCertifier(ompl::base::SpaceInformationPtr fine);
 
 }  // namespace qmp::problem

@@ -6,18 +6,20 @@
 /// hands the planners nothing but OMPL objects.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <Eigen/Geometry>
 
 namespace qmp::robot {
 struct Model;
@@ -54,6 +56,39 @@ struct Certificate {
   std::size_t checks{0};
   std::string reason;  ///< empty when valid: which segment failed and why
   int segment{-1};     ///< index of the first failing segment, -1 if none
+  /// Certification was stopped (its stop condition held) before it could
+  /// decide; `valid` is false and `reason` says so.
+  bool stopped{false};
+};
+
+/// Re-checks a path of the full robot; optionally stops between segments
+/// once `stop` returns true (a time limit). Holds any callable taking a
+/// path, so that a plain `Certificate(const PathGeometric&)` function can
+/// be assigned; those run to the end whatever `stop` says.
+class Certifier {
+ public:
+  using Path = ompl::geometric::PathGeometric;
+  using Stop = std::function<bool()>;
+  using Stoppable = std::function<Certificate(const Path&, const Stop&)>;
+
+  Certifier() = default;
+  Certifier(std::nullptr_t) {}
+  template <class F, class = std::enable_if_t<std::is_invocable_r_v<Certificate, F, const Path&> &&
+                                              !std::is_same_v<std::decay_t<F>, Certifier>>>
+  Certifier(F f) : fn_([f = std::move(f)](const Path& path, const Stop&) { return f(path); }) {}
+  /// A certifier that honours `stop`.
+  static Certifier stoppable(Stoppable fn) {
+    Certifier c;
+    c.fn_ = std::move(fn);
+    return c;
+  }
+
+  Certificate operator()(const Path& path) const { return fn_(path, Stop{}); }
+  Certificate operator()(const Path& path, const Stop& stop) const { return fn_(path, stop); }
+  explicit operator bool() const { return static_cast<bool>(fn_); }
+
+ private:
+  Stoppable fn_;
 };
 
 /// What a viewer needs to draw a problem built from a file: the robot, the
@@ -82,7 +117,7 @@ struct Problem {
   double epsilon{0.01};  ///< 0.01 free-floating, 0.1 fixed-base (paper)
   double delta{1.2};     ///< clearance inflation of the sphere/disk level, if any
   /// Re-checks a path of the full robot at a fine resolution (metres).
-  std::function<Certificate(const ompl::geometric::PathGeometric&)> certify;
+  Certifier certify;
   /// The full robot's space with motions checked at the certificate's
   /// resolution (null if the problem has none), for work whose result must
   /// pass `certify`, such as path simplification.
