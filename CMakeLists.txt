@@ -19,6 +19,8 @@ if(QMP_SANITIZE)
 endif()
 
 include(cmake/Dependencies.cmake)
+# include/qmp/version.h, from project(VERSION).
+configure_file(include/qmp/version.h.in ${PROJECT_BINARY_DIR}/include/qmp/version.h @ONLY)
 
 # One library per layer, so that the layering is enforced by the linker:
 # planners/ sees spaces/ only, robot/ sees no obstacles, problem/ wires all.
@@ -26,7 +28,8 @@ function(qmp_layer name)
   cmake_parse_arguments(L "" "" "DEPS" ${ARGN})
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
   add_library(qmp_${name} STATIC ${srcs})
-  target_include_directories(qmp_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_include_directories(qmp_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                                $<INSTALL_INTERFACE:include>)
   target_link_libraries(qmp_${name} PUBLIC ${L_DEPS})
   set_target_properties(qmp_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
@@ -40,6 +43,8 @@ qmp_layer(bench DEPS qmp_problem)
 
 add_library(qmp INTERFACE)
 target_link_libraries(qmp INTERFACE qmp_bench qmp_problem qmp_planners qmp_collision qmp_robot qmp_spaces)
+# The generated qmp/version.h (installed beside the other headers).
+target_include_directories(qmp INTERFACE $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>)
 
 file(GLOB app_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/qmp/*.cpp)
 add_executable(qmp_cli ${app_srcs})
@@ -59,3 +64,7 @@ if(QMP_BUILD_TESTS)
   add_subdirectory(tests)
   add_subdirectory(viewer)
 endif()
+
+# The Python module (python/) and `cmake --install` with the CMake package.
+include(cmake/Python.cmake)
+include(cmake/Install.cmake)

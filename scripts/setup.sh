@@ -12,6 +12,9 @@ $SUDO apt-get install -y --no-install-recommends \
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
   chromium
+# The Python module (python/) and its tests, for /usr/bin/python3.
+$SUDO apt-get install -y --no-install-recommends \
+  python3-dev python3-pybind11 python3-numpy python3-pytest
 # The viewer bundles three.js with Node.js; a machine that has a Node.js of
 # its own (with npm inside) keeps it, since Debian's npm conflicts with it.
 if ! command -v npm > /dev/null; then

@@ -24,6 +24,7 @@
 #include "commands.h"
 #include "qmp/error.h"
 #include "qmp/problem/planner_factory.h"
+#include "qmp/version.h"
 #include "view.h"
 
 namespace {
@@ -78,6 +79,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   bool verbose = false;
   app.add_flag("-v,--verbose", verbose, "Show OMPL's informational messages");
+  app.set_version_flag("--version", std::string("qmp ") + qmp::kVersion);
 
   const std::string problemHelp =
       "A builtin problem: builtin:hypercube-N (3 <= N <= 100), builtin:planar-arm, "

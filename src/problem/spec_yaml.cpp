@@ -55,6 +55,11 @@ class Reader {
   explicit Reader(std::string file) : file_(std::move(file)) {
     folder_ = fs::absolute(fs::path(file_)).parent_path();
   }
+  /// A document that is not a file: `source` names it, paths in it are
+  /// relative to `folder`.
+  /// Its lines and columns are not the user's, so messages name only the field.
+  Reader(std::string source, const std::string& folder)
+      : file_(std::move(source)), folder_(fs::absolute(fs::path(folder))), marks_(false) {}
 
   const std::string& file() const { return file_; }
 
@@ -63,7 +68,7 @@ class Reader {
   }
 
   [[noreturn]] void fail(const YAML::Node& at, const std::string& message) const {
-    if (at.IsDefined()) {
+    if (marks_ && at.IsDefined()) {
       const YAML::Mark mark = at.Mark();
       if (mark.line >= 0) {
         throw InputError(file_ + ":" + std::to_string(mark.line + 1) + ":" +
@@ -186,6 +191,7 @@ class Reader {
  private:
   std::string file_;
   fs::path folder_;
+  bool marks_{true};  ///< messages give the line and column
 };
 
 /// Indexed by robot::BaseType.
@@ -549,21 +555,8 @@ BenchmarkSpec readBenchmark(const Reader& r, const YAML::Node& node) {
   return b;
 }
 
-}  // namespace
-
-ProblemSpec loadProblemYaml(const std::string& path) {
-  const Reader r(path);
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) r.fail("cannot open the problem file");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" +
-                     std::to_string(e.mark.column + 1) + ": malformed YAML: " + e.msg);
-  } catch (const YAML::Exception& e) {
-    r.fail(std::string("cannot read the problem file: ") + e.what());
-  }
+/// The sections of a problem document; the name is left empty unless given.
+ProblemSpec readDocument(const Reader& r, const YAML::Node& root) {
   if (root.IsNull()) r.fail("the problem file is empty");
 
   const MapView top = r.openMap(
@@ -572,8 +565,6 @@ ProblemSpec loadProblemYaml(const std::string& path) {
   if (!root.IsMap()) r.fail(root, "expected a map of sections at the top level");
 
   ProblemSpec spec;
-  spec.sourcePath = path;
-  spec.name = fs::path(path).stem().string();
   if (const auto* n = top.find("name")) spec.name = r.string(*n, "name");
   // The robot comes first: the base type decides how levels and states read.
   spec.robot = readRobot(r, r.require(top, "robot"));
@@ -589,6 +580,42 @@ ProblemSpec loadProblemYaml(const std::string& path) {
   spec.goal = readState(r, r.require(top, "goal"), "goal", spec.robot.base);
   if (const auto* n = top.find("planner")) spec.planner = readPlanner(r, *n);
   if (const auto* n = top.find("benchmark")) spec.benchmark = readBenchmark(r, *n);
+  return spec;
+}
+
+}  // namespace
+
+ProblemSpec loadProblemYaml(const std::string& path) {
+  const Reader r(path);
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) r.fail("cannot open the problem file");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" +
+                     std::to_string(e.mark.column + 1) + ": malformed YAML: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    r.fail(std::string("cannot read the problem file: ") + e.what());
+  }
+  ProblemSpec spec = readDocument(r, root);
+  spec.sourcePath = path;
+  if (spec.name.empty()) spec.name = fs::path(path).stem().string();
+  return spec;
+}
+
+ProblemSpec readProblemYaml(const std::string& text, const std::string& source,
+                            const std::string& folder) {
+  const Reader r(source, folder);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    r.fail(std::string("malformed YAML: ") + e.msg);
+  }
+  ProblemSpec spec = readDocument(r, root);
+  spec.sourcePath = source;
+  if (spec.name.empty()) spec.name = source;
   return spec;
 }
 

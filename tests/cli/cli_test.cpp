@@ -462,3 +462,18 @@ TEST_F(CliErrors, LevelsThatDoNotNestNameBothLevels) {
               "space.yaml: levels[0].space: ",
               {"declares SE3 (dimension 6), but the level's robot moves in R2 (dimension 2)"});
 }
+
+TEST_F(Cli, TwoPlansWithTheProblemFilesSeedWriteTheSameWaypoints) {
+  const std::string example = std::string(QMP_SOURCE_DIR) + "/examples/double_l.yaml";
+  std::string waypoints[2];
+  for (int run = 0; run < 2; ++run) {
+    const std::string output = path("run" + std::to_string(run) + ".json");
+    const CliRun r = qmp("plan '" + example + "' --quiet --output '" + output + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    const nlohmann::json json = nlohmann::json::parse(read(output));
+    EXPECT_EQ(json.at("seed"), 1);
+    EXPECT_TRUE(json.at("simplified").get<bool>());
+    waypoints[run] = json.at("waypoints").dump();
+  }
+  EXPECT_EQ(waypoints[0], waypoints[1]);
+}

@@ -18,4 +18,12 @@ namespace qmp::problem {
 /// @throws InputError with one line "FILE[:LINE:COLUMN]: FIELD: what is wrong".
 ProblemSpec loadProblemYaml(const std::string& path);
 
+/// Reads a problem document given as text (YAML, or JSON, which is YAML
+/// too) with the same checks. Relative paths in it are resolved against
+/// `folder`; `source` stands for the file in messages, in
+/// ProblemSpec::sourcePath and, if the document has no name, as its name.
+/// @throws InputError with one line "SOURCE[:LINE:COLUMN]: FIELD: what is wrong".
+ProblemSpec readProblemYaml(const std::string& text, const std::string& source,
+                            const std::string& folder);
+
 }  // namespace qmp::problem

@@ -1,0 +1,30 @@
+// The Python module qmp: what its source files share.
+#pragma once
+
+#include <memory>
+#include <mutex>
+
+#include <pybind11/pybind11.h>
+
+#include "qmp/problem/problem.h"
+
+namespace qmp::python {
+
+namespace py = pybind11;
+
+/// A wired problem as Python holds it. Its checkers keep scratch space, so
+/// queries on one problem take turns (`mutex`), with the GIL released.
+struct PyProblem {
+  explicit PyProblem(problem::Problem p) : problem(std::move(p)) {}
+  problem::Problem problem;
+  std::mutex mutex;
+};
+
+using ProblemHandle = std::shared_ptr<PyProblem>;
+
+/// qmp.Level, qmp.Problem, qmp.ProblemSpec, load, spec_from_dict, build.
+void bindProblem(py::module_& m);
+/// qmp.PlanResult, plan, bench.
+void bindPlan(py::module_& m);
+
+}  // namespace qmp::python

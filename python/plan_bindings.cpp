@@ -1,0 +1,186 @@
+// qmp.plan and qmp.bench: the queries, run with the GIL released.
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include "bindings.h"
+#include "qmp/bench/benchmark.h"
+#include "qmp/problem/plan.h"
+
+namespace qmp::python {
+
+namespace {
+
+/// Waypoints as an N x dim array of float64 (0 x dim for no path).
+py::array_t<double> toArray(const std::vector<std::vector<double>>& waypoints,
+                            std::size_t dimension) {
+  py::array_t<double> array({waypoints.size(), dimension});
+  auto view = array.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < waypoints.size(); ++i)
+    for (std::size_t j = 0; j < dimension && j < waypoints[i].size(); ++j)
+      view(static_cast<py::ssize_t>(i), static_cast<py::ssize_t>(j)) = waypoints[i][j];
+  return array;
+}
+
+/// Parameter values as OMPL's ParamSet reads them: True/False as 1/0, the
+/// rest as str() writes them.
+std::map<std::string, std::string> paramStrings(const py::dict& params) {
+  std::map<std::string, std::string> out;
+  for (const auto& [key, value] : params) {
+    const std::string name = py::str(key);
+    if (py::isinstance<py::bool_>(value))
+      out[name] = value.cast<bool>() ? "1" : "0";
+    else
+      out[name] = py::str(value);
+  }
+  return out;
+}
+
+/// A Python callable called from the planner's progress thread: it takes
+/// the GIL, and is held through a shared_ptr so that copies of the
+/// std::function never touch Python reference counts without the GIL.
+std::function<void(const std::string&)> progressCallback(const py::object& callback) {
+  if (callback.is_none()) return nullptr;
+  auto held = std::shared_ptr<py::object>(new py::object(callback), [](py::object* o) {
+    py::gil_scoped_acquire gil;
+    delete o;
+  });
+  return [held](const std::string& line) {
+    py::gil_scoped_acquire gil;
+    try {
+      (*held)(line);
+    } catch (py::error_already_set& e) {
+      e.discard_as_unraisable("qmp.plan progress callback");
+    }
+  };
+}
+
+struct PyPlanResult {
+  problem::PlanResult result;
+  std::size_t dimension{0};
+};
+
+void bindResult(py::module_& m) {
+  py::class_<PyPlanResult>(m, "PlanResult", "The outcome of qmp.plan.")
+      .def_property_readonly(
+          "solved", [](const PyPlanResult& r) { return r.result.solved(); }, "Solved and certified")
+      .def_property_readonly("status", [](const PyPlanResult& r) { return r.result.status; })
+      .def_property_readonly("reason", [](const PyPlanResult& r) { return r.result.reason; })
+      .def_property_readonly(
+          "path", [](const PyPlanResult& r) { return toArray(r.result.path, r.dimension); },
+          "The reported path, N x dim (simplified if that certified)")
+      .def_property_readonly(
+          "raw_path", [](const PyPlanResult& r) { return toArray(r.result.rawPath, r.dimension); },
+          "The planner's own path, N x dim")
+      .def_property_readonly("length", [](const PyPlanResult& r) { return r.result.length; })
+      .def_property_readonly("raw_length", [](const PyPlanResult& r) { return r.result.rawLength; })
+      .def_property_readonly(
+          "time", [](const PyPlanResult& r) { return r.result.time; }, "Seconds the planner ran")
+      .def_property_readonly("simplified",
+                             [](const PyPlanResult& r) { return r.result.simplified; })
+      .def_property_readonly("simplify_time",
+                             [](const PyPlanResult& r) { return r.result.simplifyTime; })
+      .def_property_readonly("simplify_note",
+                             [](const PyPlanResult& r) { return r.result.simplifyNote; })
+      .def_property_readonly("certified", [](const PyPlanResult& r) { return r.result.certified; })
+      .def_property_readonly(
+          "certificate_resolution",
+          [](const PyPlanResult& r) { return r.result.certificateResolution; }, "Metres")
+      .def_property_readonly("planner", [](const PyPlanResult& r) { return r.result.planner; })
+      .def_property_readonly("time_limit", [](const PyPlanResult& r) { return r.result.timeLimit; })
+      .def_property_readonly("seed", [](const PyPlanResult& r) { return r.result.seed; })
+      .def_property_readonly(
+          "levels",
+          [](const PyPlanResult& r) {
+            py::list levels;
+            for (const problem::LevelStatistics& l : r.result.levels) {
+              py::dict level;
+              level["name"] = l.name;
+              level["vertices"] = l.vertices;
+              level["edges"] = l.edges ? py::object(py::int_(*l.edges)) : py::object(py::none());
+              levels.append(level);
+            }
+            return levels;
+          },
+          "Per level: {'name', 'vertices', 'edges'} (edges None for QRRT)")
+      .def("__repr__", [](const PyPlanResult& r) {
+        std::string text = "<qmp.PlanResult " + r.result.planner + ": " + r.result.status;
+        if (r.result.length) text += ", length " + std::to_string(*r.result.length);
+        return text + ">";
+      });
+}
+
+PyPlanResult plan(const ProblemHandle& handle, std::optional<std::string> planner,
+                  std::optional<double> timeLimit, std::optional<std::uint64_t> seed,
+                  const py::dict& params, bool simplify, const py::object& progress) {
+  problem::PlanRequest request;
+  request.planner = std::move(planner);
+  request.timeLimit = timeLimit;
+  request.seed = seed;
+  request.params = paramStrings(params);
+  request.simplify = simplify;
+  request.progress = progressCallback(progress);
+  PyPlanResult out;
+  out.dimension = handle->problem.start.size();
+  {
+    py::gil_scoped_release release;
+    std::lock_guard<std::mutex> lock(handle->mutex);
+    out.result = problem::plan(handle->problem, request);
+  }
+  out.result.plannerObject.reset();
+  return out;
+}
+
+py::object bench(const ProblemHandle& handle, const std::vector<std::string>& planners,
+                 unsigned runs, double timeLimit, std::optional<unsigned> seed,
+                 const py::dict& params, bool simplify, const std::string& log,
+                 const std::string& json) {
+  bench::BenchOptions options;
+  options.planners = planners;
+  options.runs = runs;
+  options.timeLimit = timeLimit;
+  options.seed = seed;
+  options.qmpParams = paramStrings(params);
+  options.simplify = simplify;
+  options.logPath = log;
+  options.jsonPath = json;
+  options.quiet = true;
+  std::string summary;
+  {
+    py::gil_scoped_release release;
+    std::lock_guard<std::mutex> lock(handle->mutex);
+    summary = bench::toJson(bench::runBenchmark(handle->problem, options));
+  }
+  return py::module_::import("json").attr("loads")(summary);
+}
+
+}  // namespace
+
+void bindPlan(py::module_& m) {
+  bindResult(m);
+  m.def("plan", &plan, py::arg("problem"), py::arg("planner") = py::none(),
+        py::arg("time_limit") = py::none(), py::arg("seed") = py::none(),
+        py::arg("params") = py::dict(), py::arg("simplify") = true,
+        py::arg("progress") = py::none(),
+        "Plans one path: checks the start and goal, runs the planner, certifies, "
+        "simplifies and certifies again, all within time_limit seconds. planner, "
+        "time_limit and seed default to the problem file's (else qmp, 10 s, none). "
+        "progress, if given, is called about once a second with a line of text. "
+        "Raises qmp.InputError for an unknown planner or parameter.");
+  m.def("bench", &bench, py::arg("problem"),
+        py::arg("planners") = std::vector<std::string>{"qmp", "prm", "rrtconnect"},
+        py::arg("runs") = 10u, py::arg("time_limit") = 10.0, py::arg("seed") = py::none(),
+        py::arg("params") = py::dict(), py::arg("simplify") = false, py::arg("log") = "",
+        py::arg("json") = "",
+        "Runs each planner `runs` times and returns the summary as a dict "
+        "({'problem', 'time_limit', 'seed', 'planners': [...]}); log and json, if "
+        "given, are where OMPL's benchmark log and the JSON summary are written.");
+}
+
+}  // namespace qmp::python
