@@ -33,7 +33,8 @@ endif()
 
 if(QMP_PYTHON_ENABLED)
   file(GLOB qmp_python_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/python/*.cpp)
-  pybind11_add_module(qmp_python ${qmp_python_srcs})
+  # NO_EXTRAS: no link-time optimisation (its serial LTRANS warnings).
+  pybind11_add_module(qmp_python NO_EXTRAS ${qmp_python_srcs})
   set_target_properties(qmp_python PROPERTIES OUTPUT_NAME qmp
                                               LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
   target_link_libraries(qmp_python PRIVATE qmp)

@@ -180,7 +180,9 @@ void bindPlan(py::module_& m) {
         py::arg("json") = "",
         "Runs each planner `runs` times and returns the summary as a dict "
         "({'problem', 'time_limit', 'seed', 'planners': [...]}); log and json, if "
-        "given, are where OMPL's benchmark log and the JSON summary are written.");
+        "given, are where OMPL's benchmark log and the JSON summary are written. seed "
+        "seeds ompl::RNG, which takes effect only before the first problem is loaded "
+        "(see seed_global); the summary's seed is the one in effect.");
 }
 
 }  // namespace qmp::python
