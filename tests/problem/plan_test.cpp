@@ -1,4 +1,6 @@
 // problem::plan: the query of `qmp plan` as a library call.
+#include <memory>
+
 #include <gtest/gtest.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
@@ -132,4 +134,55 @@ TEST(Plan, AProgressCallbackIsOptionalAndAPlainCertifierIgnoresTheStop) {
   ASSERT_TRUE(result.solved()) << result.status << ": " << result.reason;
   EXPECT_GE(calls, 2);  // the raw path and the simplified one
   EXPECT_DOUBLE_EQ(result.certificateResolution, 0.5);
+}
+
+namespace {
+
+/// A certifier that passes paths checked without a stop condition (QMP's
+/// own checks while it plans) and, with one, passes the first `passes`
+/// paths and then reports that the time limit stopped it.
+qp::Certifier stoppedAfter(int passes) {
+  auto calls = std::make_shared<int>(0);
+  return qp::Certifier::stoppable(
+      [calls, passes](const ompl::geometric::PathGeometric&, const qp::Certifier::Stop& stop) {
+        qp::Certificate c;
+        c.resolution = 0.5;
+        if (!stop || (*calls)++ < passes) {
+          c.valid = true;
+          return c;
+        }
+        c.stopped = true;
+        c.reason = "stopped by the time limit after 0 of 3 segments";
+        return c;
+      });
+}
+
+}  // namespace
+
+TEST(Plan, ACertificationStoppedByTheTimeLimitLeavesThePathUncertified) {
+  qp::Problem problem = qp::load("builtin:hypercube-4");
+  problem.certify = stoppedAfter(0);
+  qp::PlanRequest request;
+  request.seed = 5;
+  request.timeLimit = 60.0;
+  const qp::PlanResult result = qp::plan(problem, request);
+  EXPECT_EQ(result.status, "uncertified");
+  EXPECT_EQ(result.reason.rfind("time limit reached during certification", 0), 0u) << result.reason;
+  EXPECT_FALSE(result.certified);
+  EXPECT_FALSE(result.solved());
+  EXPECT_FALSE(result.simplified);
+  EXPECT_FALSE(result.rawPath.empty());
+}
+
+TEST(Plan, ASimplificationStoppedByTheTimeLimitReportsTheRawPath) {
+  qp::Problem problem = qp::load("builtin:hypercube-4");
+  problem.certify = stoppedAfter(1);  // the raw path passes, the shorter one is stopped
+  qp::PlanRequest request;
+  request.seed = 5;
+  request.timeLimit = 60.0;
+  const qp::PlanResult result = qp::plan(problem, request);
+  ASSERT_TRUE(result.solved()) << result.status << ": " << result.reason;
+  EXPECT_FALSE(result.simplified);
+  EXPECT_NE(result.simplifyNote.find("time limit"), std::string::npos) << result.simplifyNote;
+  EXPECT_EQ(result.path, result.rawPath);
 }
