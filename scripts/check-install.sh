@@ -13,7 +13,8 @@ prefix="$(mktemp -d "${TMPDIR:-/tmp}/qmp-install.XXXXXX")"
 trap 'rm -rf "$prefix"' EXIT
 
 cmake --install "$build" --prefix "$prefix/usr" > "$prefix/install.log"
-test -f "$prefix/usr/lib/cmake/qmp/qmpConfig.cmake"
+config=$(find "$prefix/usr" -name qmpConfig.cmake | head -n 1)
+if [ -z "$config" ]; then echo "check-install: no qmpConfig.cmake installed" >&2; exit 1; fi
 test -x "$prefix/usr/bin/qmp"
 "$prefix/usr/bin/qmp" --version
 
@@ -24,6 +25,8 @@ if command -v ninja > /dev/null; then generator=(-G Ninja); fi
 cmake -S "$root/examples/cpp" -B "$prefix/example" "${generator[@]}" "${launcher[@]}" \
   -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix/usr" > "$prefix/configure.log"
 cmake --build "$prefix/example" > "$prefix/build.log" || { cat "$prefix/build.log"; exit 1; }
+# The installed headers compile cleanly with -Wall -Wextra.
+if grep -q "warning:" "$prefix/build.log"; then cat "$prefix/build.log"; exit 1; fi
 "$prefix/example/plan_example" "$root/examples/double_l.yaml"
 
 module=$(find "$prefix/usr/lib/python3/dist-packages" -name 'qmp*.so' 2> /dev/null | head -n 1)
