@@ -14,9 +14,6 @@ namespace ob = ompl::base;
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kTiny = 1e-12;
-// The graph metric re-ranks this many times R candidates of the plain
-// metric (see graph_search.h for the one-Dijkstra-per-query design).
-constexpr unsigned kCandidateFactor = 3;
 }  // namespace
 
 Level::Level(std::size_t index, ob::SpaceInformationPtr si, Level* lower,
@@ -47,14 +44,45 @@ Level::Level(std::size_t index, ob::SpaceInformationPtr si, Level* lower,
   });
 }
 
-void Level::init(const ob::State* start, const ob::State* goal) {
-  const GraphPoint sa = lower_ ? GraphPoint::atVertex(lower_->start_) : GraphPoint{};
-  const GraphPoint ga = lower_ ? GraphPoint::atVertex(lower_->goal_) : GraphPoint{};
-  start_ = graph_.addVertex(start, sa);
-  addToNN(start_);
-  goal_ = graph_.addVertex(goal, ga);
-  addToNN(goal_);
+void Level::beginQuery(const ob::State* start, const std::vector<const ob::State*>& goals,
+                       const ob::PlannerTerminationCondition& ptc) {
+  // On a fresh roadmap the first vertices have no one to connect to; on a
+  // kept one they connect as a sample does.
+  const bool fresh = graph_.vertexCount() == 0;
+  const auto add = [&](const ob::State* state, GraphPoint anchor) {
+    const VertexId v = graph_.addVertex(state, anchor);
+    if (fresh) {
+      addToNN(v);
+    } else {
+      connectNew(v, ptc);
+    }
+    return v;
+  };
+  start_ = add(start, lower_ ? GraphPoint::atVertex(lower_->start_) : GraphPoint{});
+  goals_.clear();
+  for (std::size_t j = 0; j < goals.size(); ++j) {
+    goals_.push_back(add(goals[j], lower_ ? GraphPoint::atVertex(lower_->goals_[j]) : GraphPoint{}));
+  }
   publish();
+}
+
+void Level::endQuery() {
+  solved_ = false;
+  pathVertices_.clear();
+  pathEdges_.clear();
+  pathPrefix_.clear();
+  pathLength_ = 0.0;
+  pathGoal_ = 0;
+  pathSamples_ = 0;
+  growsSincePath_ = 0;
+  roadmapWork_ = 0.0;
+  if (restriction_) restriction_->clear();
+}
+
+bool Level::connected() const {
+  for (VertexId g : goals_)
+    if (graph_.sameComponent(start_, g)) return true;
+  return false;
 }
 
 double Level::density() const {
@@ -110,16 +138,13 @@ GraphPoint Level::lowerPathPoint(double u) const {
 
 GraphPoint Level::sampleBundle() {
   GraphPoint anchor;
-  const double p = std::max(
-      settings_.pathBiasFloor,
-      settings_.pathBias / (1.0 + static_cast<double>(pathSamples_) / settings_.pathBiasDecay));
+  const double p =
+      settings_.pathBias / (1.0 + static_cast<double>(pathSamples_) / settings_.pathBiasDecay);
   const bool onPath = lower_->solved_ && settings_.pathBias > 0.0 && rng_.uniform01() < p;
   anchor = onPath ? sampleLowerPath() : lower_->graph_.sampleRVE(rng_);
   lower_->graph_.pointState(anchor, base_.get());
-  const double radius =
-      onPath && settings_.pathEpsilon >= 0.0 ? settings_.pathEpsilon : settings_.epsilon;
-  if (radius > 0.0) {
-    spaces::perturbInBall(*lower_->si_->getStateSpace(), rng_, radius, base_.get());
+  if (settings_.epsilon > 0.0) {
+    spaces::perturbInBall(*lower_->si_->getStateSpace(), rng_, settings_.epsilon, base_.get());
   }
   spaces::sampleUniform(*quotient_.fibre(), rng_, fibreA_.get());
   quotient_.lift(base_.get(), fibreA_.get(), qRand_.get());
@@ -128,41 +153,21 @@ GraphPoint Level::sampleBundle() {
 
 // --- growing --------------------------------------------------------------
 
-namespace {
-constexpr double kTubePerEpsilon = 6.0;
-constexpr unsigned kMaxDoublings = 12;
-}  // namespace
-
-double Level::firstTube() const {
-  return settings_.restrictionTube >= 0.0 ? settings_.restrictionTube
-                                          : kTubePerEpsilon * settings_.epsilon;
-}
-
-std::size_t Level::iterationsToFullTube() const {
-  const double extent = lower_->si_->getMaximumExtent();
-  std::size_t d = 0;
-  for (double tube = firstTube(); tube < extent && d < kMaxDoublings; tube *= 2.0) ++d;
-  return settings_.restrictionWiden * d;
-}
-
 void Level::growRestriction() {
   ++stats_.restrictionIterations;
-  double tube = firstTube();
-  if (settings_.restrictionWiden > 0) {
-    const auto doublings = std::min<std::size_t>(
-        kMaxDoublings, restriction_->iterations() / settings_.restrictionWiden);
-    tube = std::min(tube * static_cast<double>(1u << doublings), lower_->si_->getMaximumExtent());
-  }
+  const RestrictionSchedule& schedule = settings_.restriction;
+  const std::size_t n = restriction_->iterations();
+  const double extent = lower_->si_->getMaximumExtent();
+  const double tube = schedule.tubeAt(n, settings_.epsilon, extent);
   const auto baseAt = [this](double s, ob::State* base) {
     lower_->graph_.pointState(lowerPathPoint(s * lower_->pathLength_), base);
   };
   // Approximate nearest nodes only once the tube spans the lower space.
-  const bool full =
-      settings_.restrictionWiden > 0 && restriction_->iterations() >= iterationsToFullTube();
+  const bool full = schedule.fullAt(n, settings_.epsilon, extent);
   const double before = restriction_->work();
-  const bool connected = restriction_->iterate(
-      baseAt, tube, settings_.restrictionRange * si_->getMaximumExtent(),
-      settings_.restrictionConnectFromLast, full ? settings_.restrictionApproximateNN : 0.0);
+  const bool connected =
+      restriction_->iterate(baseAt, tube, settings_.restrictionRange * si_->getMaximumExtent(),
+                            full ? schedule.approximateNN : 0.0);
   stats_.restrictionWork += restriction_->work() - before;
   if (!connected) return;
   ++stats_.restrictionConnected;
@@ -171,14 +176,16 @@ void Level::growRestriction() {
   for (std::size_t i = 0; i < sectionStates_.size(); ++i) {
     prev = extend(prev, sectionStates_[i], lowerPathPoint(sectionS_[i] * lower_->pathLength_));
   }
-  graph_.addEdge(prev, goal_, si_->distance(graph_.state(prev), graph_.state(goal_)));
+  const VertexId goal = goals_[restrictionGoal_];
+  graph_.addEdge(prev, goal, si_->distance(graph_.state(prev), graph_.state(goal)));
   // A later search (after a failed certification) starts afresh.
   resetRestriction();
   publish();
 }
 
 void Level::resetRestriction() {
-  restriction_->reset(graph_.state(start_), graph_.state(goal_));
+  restrictionGoal_ = lower_->pathGoal_;
+  restriction_->reset(graph_.state(start_), graph_.state(goals_[restrictionGoal_]));
   roadmapWork_ = 0.0;
 }
 
@@ -190,15 +197,8 @@ bool Level::restrictionsTurn() {
   // The share diminishes with the iterations spent over one p_{k-1}, as
   // the paper's path bias does with its samples: a p_{k-1} without a
   // section leaves the roadmap more and more of the level's turns.
-  std::size_t n = restriction_->iterations();
-  if (settings_.restrictionDecayAfterWidening && settings_.restrictionWiden > 0) {
-    const std::size_t full = iterationsToFullTube();
-    n = n > full ? n - full : 0;
-  }
-  const double share =
-      settings_.restrictionShare / (1.0 + static_cast<double>(n) / settings_.restrictionDecay);
+  const double share = settings_.restriction.shareAt(restriction_->iterations());
   if (!(share > 0.0)) return false;
-  if (settings_.restrictionShareOf == ShareOf::Turns) return rng_.uniform01() < share;
   // By work: the roadmap goes once it is owed at least one unit of the
   // check work since the reset (its part below 1 - share); otherwise the
   // restriction does.
@@ -208,8 +208,10 @@ bool Level::restrictionsTurn() {
 
 void Level::onNewLowerPath(const ob::PlannerTerminationCondition& ptc) {
   ++stats_.lowerPaths;
-  if (restriction_ && settings_.restrictionShare > 0.0) {
-    if (settings_.restrictionKeepTrees && restriction_->active()) {
+  if (restriction_ && settings_.restriction.share > 0.0) {
+    // The trees' states are valid whatever p_{k-1}; they stay unless the
+    // new path ends at another goal.
+    if (restriction_->active() && restrictionGoal_ == lower_->pathGoal_) {
       restriction_->rebase();  // the trees stay; the tube and the share start over
       roadmapWork_ = 0.0;
     } else {
@@ -234,7 +236,7 @@ void Level::grow(const ob::PlannerTerminationCondition& ptc) {
     // A thickened base can leave the lower free space; by the necessary
     // condition of nested robots (Theorem 1) the lift is then infeasible,
     // and the nested robot's check is the cheaper one.
-    if (settings_.epsilon > 0.0 || settings_.pathEpsilon > 0.0) {
+    if (settings_.epsilon > 0.0) {
       addRoadmapWork(1.0);
       if (!lower_->si_->isValid(base_.get())) {
         ++stats_.invalidSamples;
@@ -251,7 +253,11 @@ void Level::grow(const ob::PlannerTerminationCondition& ptc) {
     ++stats_.invalidSamples;
     return;
   }
-  const VertexId v = graph_.addVertex(qRand_.get(), anchor);
+  connectNew(graph_.addVertex(qRand_.get(), anchor), ptc);
+  publish();
+}
+
+void Level::connectNew(VertexId v, const ob::PlannerTerminationCondition& ptc) {
   neighbours(v);
   addToNN(v);
   for (const auto& [d, n] : ranked_) {
@@ -264,7 +270,6 @@ void Level::grow(const ob::PlannerTerminationCondition& ptc) {
       connectAlongGraph(n, v);
     }
   }
-  publish();
 }
 
 void Level::neighbours(VertexId v) {
@@ -273,7 +278,7 @@ void Level::neighbours(VertexId v) {
   const unsigned R = settings_.nearestNeighbors;
   const bool graphMetric = lower_ != nullptr && settings_.metric == Metric::Graph;
   const bool graphConnect = lower_ != nullptr && settings_.connect == ConnectStrategy::Graph;
-  nn_->nearestK(v, graphMetric ? kCandidateFactor * R : R, candidates_);
+  nn_->nearestK(v, graphMetric ? settings_.candidateFactor * R : R, candidates_);
   if (!graphMetric && !graphConnect) {
     for (VertexId c : candidates_)
       ranked_.emplace_back(si_->distance(graph_.state(c), graph_.state(v)), c);
@@ -408,17 +413,28 @@ GraphPoint Level::between(const GraphPoint& p, const GraphPoint& q, double f) co
 
 bool Level::updatePath() {
   growsSincePath_ = 0;
-  targets_.assign(1, GraphPoint::atVertex(goal_));
+  targets_.clear();
+  for (VertexId g : goals_) targets_.push_back(GraphPoint::atVertex(g));
   selfSearch_.run(graph_, GraphPoint::atVertex(start_), targets_);
-  const double d = selfSearch_.distance(GraphPoint::atVertex(goal_));
+  double d = kInf;
+  std::size_t nearest = 0;
+  for (std::size_t j = 0; j < goals_.size(); ++j) {
+    const double dj = selfSearch_.distance(GraphPoint::atVertex(goals_[j]));
+    if (dj < d) {
+      d = dj;
+      nearest = j;
+    }
+  }
   if (d == kInf) return false;
   const bool improved = pathVertices_.empty() || d < pathLength_ - 1e-9 * std::max(1.0, d);
   if (!improved) return false;
-  selfSearch_.route(GraphPoint::atVertex(goal_), route_);
+  const VertexId goal = goals_[nearest];
+  pathGoal_ = nearest;
+  selfSearch_.route(GraphPoint::atVertex(goal), route_);
   pathVertices_.clear();
   pathVertices_.push_back(start_);
   pathVertices_.insert(pathVertices_.end(), route_.begin(), route_.end());
-  if (goal_ != start_) pathVertices_.push_back(goal_);
+  if (goal != start_) pathVertices_.push_back(goal);
   pathEdges_.clear();
   pathPrefix_.assign(1, 0.0);
   for (std::size_t i = 0; i + 1 < pathVertices_.size(); ++i) {
@@ -460,7 +476,8 @@ bool Level::liftOrder(int order, const ob::PlannerTerminationCondition& ptc) {
   const auto& P = lower_->pathVertices_;
   const std::size_t n = P.size() - 1;
   quotient_.projectFibre(graph_.state(start_), fibreA_.get());
-  quotient_.projectFibre(graph_.state(goal_), fibreB_.get());
+  const VertexId goal = goalAboveLowerPath();
+  quotient_.projectFibre(graph_.state(goal), fibreB_.get());
   // Fibre first: rotate the fibre at the start, then follow the path.
   // Fibre last: follow the path with the start fibre, then move it.
   // Together: move the fibre along the path in proportion to its length.
@@ -472,7 +489,7 @@ bool Level::liftOrder(int order, const ob::PlannerTerminationCondition& ptc) {
     if (ptc) return false;
     std::size_t idx = order == 0 ? j : (order == 1 ? std::min(j + 1, n) : j + 1);
     const bool last = j + 1 == count;
-    const ob::State* target = graph_.state(goal_);
+    const ob::State* target = graph_.state(goal);
     if (!last) {
       fibreAlongPath(order, idx, false, fibreC_.get());
       quotient_.lift(lower_->graph_.state(P[idx]), fibreC_.get(), qNext_.get());
@@ -480,7 +497,7 @@ bool Level::liftOrder(int order, const ob::PlannerTerminationCondition& ptc) {
       if (si_->distance(graph_.state(prev), target) < kTiny) continue;
     }
     const GraphPoint targetAnchor = GraphPoint::atVertex(P[idx]);
-    const auto [v, ok] = step(prev, target, prevAnchor, targetAnchor, last ? goal_ : kNone);
+    const auto [v, ok] = step(prev, target, prevAnchor, targetAnchor, last ? goal : kNone);
     if (ok) {
       prev = v;
       prevAnchor = targetAnchor;
@@ -501,8 +518,8 @@ bool Level::liftOrder(int order, const ob::PlannerTerminationCondition& ptc) {
       }
       const VertexId side = extend(v, qTmp_.get(), blockAnchor);
       if (last) {
-        graph_.addEdge(side, goal_, si_->distance(qTmp_.get(), target));
-        prev = goal_;
+        graph_.addEdge(side, goal, si_->distance(qTmp_.get(), target));
+        prev = goal;
       } else {
         prev = extend(side, target, targetAnchor);
       }

@@ -32,9 +32,15 @@ class Level {
   Level(std::size_t index, ompl::base::SpaceInformationPtr si, Level* lower,
         const QMPSettings& settings, ompl::RNG& rng, AtomicStats& progress);
 
-  /// Adds start and goal (the projections of the full robot's) as the
-  /// first two vertices.
-  void init(const ompl::base::State* start, const ompl::base::State* goal);
+  /// Starts a query: adds the start and the goals (the projections of the
+  /// full robot's) as vertices. On a roadmap kept from an earlier query
+  /// they are connected to it as samples are.
+  void beginQuery(const ompl::base::State* start,
+                  const std::vector<const ompl::base::State*>& goals,
+                  const ompl::base::PlannerTerminationCondition& ptc);
+  /// Ends the query: forgets start, goals, p_k and the restriction search;
+  /// the roadmap stays.
+  void endQuery();
 
   /// V_k = |G_k| / (mu(C_k) L_{k-1}), and |G_1| / mu(M_1) on level 1;
   /// |G_k| counts the restriction search's iterations too.
@@ -43,10 +49,10 @@ class Level {
   /// One call of GrowPRM (level 1) or GrowQMP (level k > 1).
   void grow(const ompl::base::PlannerTerminationCondition& ptc);
 
-  /// True once start and goal are in one component (union-find).
-  bool connected() const { return graph_.sameComponent(start_, goal_); }
-  /// Recomputes p_k, the shortest path on G_k. Returns true if it is new or
-  /// shorter than before.
+  /// True once the start and a goal are in one component (union-find).
+  bool connected() const;
+  /// Recomputes p_k, the shortest path on G_k to the nearest goal. Returns
+  /// true if it is new or shorter than before.
   bool updatePath();
   /// The lower level has a new (or shorter) solution path: restarts the
   /// search of its restriction and lifts it (if lift_path is on).
@@ -60,6 +66,8 @@ class Level {
   bool solved() const { return solved_; }
   void setSolved(bool s) { solved_ = s; }
   const std::vector<VertexId>& path() const { return pathVertices_; }
+  VertexId start() const { return start_; }
+  const std::vector<VertexId>& goals() const { return goals_; }
   double pathLength() const { return pathLength_; }
   const Roadmap& graph() const { return graph_; }
   const ompl::base::SpaceInformationPtr& si() const { return si_; }
@@ -82,7 +90,10 @@ class Level {
   std::shared_ptr<ompl::NearestNeighbors<VertexId>> nn_;
   GraphSearch lowerSearch_;  // on G_{k-1}
   GraphSearch selfSearch_;   // on G_k
-  VertexId start_{kNone}, goal_{kNone};
+  VertexId start_{kNone};
+  std::vector<VertexId> goals_;
+  std::size_t pathGoal_{0};         // index in goals_ of p_k's end
+  std::size_t restrictionGoal_{0};  // index in goals_ of the restriction's goal tree
   bool solved_{false};
 
   std::vector<VertexId> pathVertices_;
@@ -118,15 +129,16 @@ class Level {
   void resetRestriction();
   /// Whether this growth call goes to the restriction (restrictionShare).
   bool restrictionsTurn();
-  /// The restriction's first tube, and the iterations over one p_{k-1}
-  /// after which it spans the lower space (restrictionWiden per doubling).
-  double firstTube() const;
-  std::size_t iterationsToFullTube() const;
+  /// The goal of this level above the end of p_{k-1}.
+  VertexId goalAboveLowerPath() const { return goals_[lower_->pathGoal_]; }
   void addRoadmapWork(double work) {
     roadmapWork_ += work;
     stats_.roadmapWork += work;
   }
   void neighbours(VertexId v);
+  /// Adds v to the nearest-neighbour structure and connects it to its R
+  /// neighbours (Algorithm 2).
+  void connectNew(VertexId v, const ompl::base::PlannerTerminationCondition& ptc);
   void connectStraight(VertexId from, VertexId to,
                        const ompl::base::PlannerTerminationCondition& ptc);
   void connectAlongGraph(VertexId from, VertexId to);

@@ -56,13 +56,17 @@ void PathRestriction::rebase() {
   reach_[1] = 1.0;
 }
 
-void PathRestriction::reset(const ob::State* start, const ob::State* goal) {
+void PathRestriction::clear() {
   rebase();
   count_ = 0;
   for (int t = 0; t < 2; ++t) {
     trees_[t]->clear();
     approxTrees_[t]->clear();
   }
+}
+
+void PathRestriction::reset(const ob::State* start, const ob::State* goal) {
+  clear();
   addNode(start, kQuery, 0.0, 0);
   addNode(goal, kQuery, 1.0, 1);
   grow_ = 0;
@@ -94,7 +98,7 @@ PathRestriction::Extension PathRestriction::extend(int tree, const ob::State* ta
   return f < 1.0 ? Extension::Advanced : Extension::Reached;
 }
 
-bool PathRestriction::iterate(const BaseAt& baseAt, double tube, double range, bool connectFromLast,
+bool PathRestriction::iterate(const BaseAt& baseAt, double tube, double range,
                               double approximateNN) {
   range_ = range;
   approximateNN_ = approximateNN;
@@ -123,7 +127,7 @@ bool PathRestriction::iterate(const BaseAt& baseAt, double tube, double range, b
   std::size_t from = kQuery;  // the first step goes from tree b's nearest node
   while (e == Extension::Advanced) {
     e = extend(b, states_[target].get(), s_[target], reached, from);
-    if (connectFromLast) from = reached;
+    from = reached;
   }
   if (e != Extension::Reached) return false;
   meetA_ = a == 0 ? target : reached;

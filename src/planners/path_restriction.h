@@ -35,6 +35,8 @@ class PathRestriction {
   /// `goal`, states of M_k. The node storage is kept for reuse.
   void reset(const ompl::base::State* start, const ompl::base::State* goal);
   bool active() const { return count_ > 0; }
+  /// Drops both trees (a new query); reset() starts the search again.
+  void clear();
   /// For a new p_{k-1}, instead of reset(): keeps both trees, whose states
   /// are valid in M_k whatever the path, and restarts the iteration count,
   /// the work and the reaches, so that the tube and the share start over
@@ -45,15 +47,12 @@ class PathRestriction {
   /// One iteration of RRT-Connect: a sample of the restriction (base at a
   /// uniform s, moved uniformly within `tube` of it, fibre uniform), an
   /// extension of one tree towards it by at most `range`, and a greedy
-  /// connection of the other tree. That connection steps from its newest
-  /// node if `connectFromLast` (as RRT-Connect's CONNECT is usually
-  /// written), or from the nearest node of the tree at every step (a
-  /// nearest-neighbour query each). With probability `approximateNN`
+  /// connection of the other tree, which steps on from its newest node (as
+  /// RRT-Connect's CONNECT is usually written). With probability `approximateNN`
   /// a nearest-node query is answered by OMPL's NearestNeighborsSqrtApprox
   /// (the nearest of about sqrt(n) of the tree's nodes) instead of
   /// exactly. True once the trees meet.
-  bool iterate(const BaseAt& baseAt, double tube, double range, bool connectFromLast = true,
-               double approximateNN = 0.0);
+  bool iterate(const BaseAt& baseAt, double tube, double range, double approximateNN = 0.0);
 
   /// After iterate() returned true: the states strictly between start and
   /// goal, in order, with their path parameter s.

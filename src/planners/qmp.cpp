@@ -8,6 +8,7 @@
 #include <ompl/util/Console.h>
 
 #include "level.h"
+#include "params.h"
 #include "qmp/error.h"
 #include "qmp/spaces/quotient_space.h"
 
@@ -42,6 +43,8 @@ class QMP::Impl {
     goals_.clear();
     active_ = 0;
     initialised_ = false;
+    queryCleared_ = false;
+    query_ = Query{};
   }
 
   ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc, QMP& planner);
@@ -54,14 +57,33 @@ class QMP::Impl {
   ompl::RNG rng_;
   std::vector<std::unique_ptr<AtomicStats>> progress_;
   std::vector<std::unique_ptr<Level>> levels_;
-  std::vector<spaces::OwnedState> starts_, goals_;  // q^I_k, q^G_k
+  std::vector<spaces::OwnedState> starts_;               // q^I_k
+  std::vector<std::vector<spaces::OwnedState>> goals_;  // the q^G_k, one per goal state
   std::size_t active_{0};
   bool initialised_{false};
+  bool queryCleared_{false};  // clearQuery() was called: the next solve() starts a new query
   PathCertifier certifier_;
   mutable std::vector<spaces::OwnedState> exported_;
 
  private:
-  ob::PlannerStatus initialise(QMP& planner);
+  /// The query the levels hold, as it was given, to notice a new one.
+  struct Query {
+    const ob::ProblemDefinition* pdef{nullptr};
+    const ob::Goal* goal{nullptr};
+    spaces::OwnedState start;
+    std::vector<spaces::OwnedState> goalStates;  // of a GoalState or GoalStates
+  };
+  Query query_;
+
+  /// The goal states of the full robot: a GoalState's, a GoalStates', or
+  /// goal_samples states drawn from a sampleable region. False if the goal
+  /// is of none of these kinds.
+  bool goalStates(const ob::Goal* goal, std::vector<spaces::OwnedState>& out);
+  Query describeQuery(const ob::ProblemDefinition& pdef) const;
+  bool sameQuery(const Query& q) const;
+  /// Projects start and goals onto every level and checks them; the goals
+  /// that are invalid on some level are dropped, unless all are.
+  ob::PlannerStatus beginQuery(QMP& planner);
   void activate(std::size_t k, const ob::PlannerTerminationCondition& ptc);
   /// Handles the newest level after it connected; true if the full robot
   /// now has a certified path.
@@ -70,61 +92,154 @@ class QMP::Impl {
     return "level " + std::to_string(k + 1) + " (" +
            spaces::describeSpace(*spaces_[k]->getStateSpace()) + ")";
   }
+  /// Why `state` (of the full robot, projected to `projected` on every
+  /// level) cannot be used, empty if it can.
+  std::string checkOnLevels(const std::vector<spaces::OwnedState>& projected,
+                            const std::string& what) const;
+  std::vector<spaces::OwnedState> projectDown(const ob::State* full) const;
 };
 
-ob::PlannerStatus QMP::Impl::initialise(QMP& planner) {
+bool QMP::Impl::goalStates(const ob::Goal* goal, std::vector<spaces::OwnedState>& out) {
+  const auto& si = spaces_.back();
+  out.clear();
+  const auto copy = [&](const ob::State* s) {
+    out.emplace_back(si->getStateSpace());
+    si->copyState(out.back().get(), s);
+  };
+  if (const auto* gs = dynamic_cast<const ob::GoalState*>(goal)) {
+    copy(gs->getState());
+  } else if (const auto* gss = dynamic_cast<const ob::GoalStates*>(goal)) {
+    for (std::size_t i = 0; i < gss->getStateCount(); ++i) copy(gss->getState(i));
+  } else if (const auto* region = dynamic_cast<const ob::GoalSampleableRegion*>(goal)) {
+    // goal_samples valid states, with at most ten draws per state kept.
+    spaces::OwnedState s(si->getStateSpace());
+    const std::size_t wanted =
+        std::min<std::size_t>(settings_.goalSamples, region->maxSampleCount());
+    for (std::size_t draw = 0; draw < 10 * wanted && out.size() < wanted; ++draw) {
+      if (!region->canSample()) break;
+      region->sampleGoal(s.get());
+      if (si->satisfiesBounds(s.get()) && si->isValid(s.get())) copy(s.get());
+    }
+  } else {
+    return false;
+  }
+  return true;
+}
+
+QMP::Impl::Query QMP::Impl::describeQuery(const ob::ProblemDefinition& pdef) const {
+  Query q;
+  q.pdef = &pdef;
+  q.goal = pdef.getGoal().get();
+  const auto& space = spaces_.back()->getStateSpace();
+  if (pdef.getStartStateCount() > 0) {
+    q.start = spaces::OwnedState(space);
+    space->copyState(q.start.get(), pdef.getStartState(0));
+  }
+  const auto copy = [&](const ob::State* s) {
+    q.goalStates.emplace_back(space);
+    space->copyState(q.goalStates.back().get(), s);
+  };
+  if (const auto* gs = dynamic_cast<const ob::GoalState*>(q.goal)) {
+    copy(gs->getState());
+  } else if (const auto* gss = dynamic_cast<const ob::GoalStates*>(q.goal)) {
+    for (std::size_t i = 0; i < gss->getStateCount(); ++i) copy(gss->getState(i));
+  }
+  return q;
+}
+
+bool QMP::Impl::sameQuery(const Query& q) const {
+  const auto& space = *spaces_.back()->getStateSpace();
+  const auto equal = [&](const spaces::OwnedState& a, const spaces::OwnedState& b) {
+    return static_cast<bool>(a) == static_cast<bool>(b) &&
+           (!a || space.equalStates(a.get(), b.get()));
+  };
+  if (q.pdef != query_.pdef || q.goal != query_.goal || !equal(q.start, query_.start) ||
+      q.goalStates.size() != query_.goalStates.size()) {
+    return false;
+  }
+  for (std::size_t i = 0; i < q.goalStates.size(); ++i)
+    if (!equal(q.goalStates[i], query_.goalStates[i])) return false;
+  return true;
+}
+
+std::vector<spaces::OwnedState> QMP::Impl::projectDown(const ob::State* full) const {
+  const std::size_t K = spaces_.size();
+  std::vector<spaces::OwnedState> out(K);
+  for (std::size_t k = K; k-- > 0;) {
+    out[k] = spaces::OwnedState(spaces_[k]->getStateSpace());
+    if (k + 1 == K) {
+      spaces_[k]->copyState(out[k].get(), full);
+    } else {
+      levels_[k + 1]->quotient().project(out[k + 1].get(), out[k].get());
+    }
+  }
+  return out;
+}
+
+std::string QMP::Impl::checkOnLevels(const std::vector<spaces::OwnedState>& projected,
+                                     const std::string& what) const {
+  for (std::size_t k = spaces_.size(); k-- > 0;) {
+    const auto& si = spaces_[k];
+    if (si->satisfiesBounds(projected[k].get()) && si->isValid(projected[k].get())) continue;
+    return k + 1 == spaces_.size()
+               ? what + " state is invalid (out of bounds or in collision)"
+               : what + " projected onto " + levelName(k) +
+                     " is invalid: the nested robot collides, so the levels do not nest";
+  }
+  return {};
+}
+
+ob::PlannerStatus QMP::Impl::beginQuery(QMP& planner) {
   const auto& pdef = planner.getProblemDefinition();
   const std::size_t K = spaces_.size();
-  const ob::State* start = pdef->getStartState(0);
-  const ob::State* goal = nullptr;
-  const ob::Goal* g = pdef->getGoal().get();
-  if (const auto* gs = dynamic_cast<const ob::GoalState*>(g)) {
-    goal = gs->getState();
-  } else if (const auto* gss = dynamic_cast<const ob::GoalStates*>(g)) {
-    if (gss->getStateCount() > 0) goal = gss->getState(0);
+  if (pdef->getStartStateCount() == 0) {
+    planner.failureReason_ = "QMP needs a start state";
+    return ob::PlannerStatus::INVALID_START;
   }
-  if (goal == nullptr) {
-    planner.failureReason_ = "QMP needs a goal state (GoalState or GoalStates)";
+  std::vector<spaces::OwnedState> full;
+  if (!goalStates(pdef->getGoal().get(), full)) {
+    planner.failureReason_ =
+        "QMP needs a goal it can sample (GoalState, GoalStates or a GoalSampleableRegion)";
     return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
   }
-  starts_.resize(K);
-  goals_.resize(K);
-  for (std::size_t k = K; k-- > 0;) {
-    starts_[k] = spaces::OwnedState(spaces_[k]->getStateSpace());
-    goals_[k] = spaces::OwnedState(spaces_[k]->getStateSpace());
-    if (k + 1 == K) {
-      spaces_[k]->copyState(starts_[k].get(), start);
-      spaces_[k]->copyState(goals_[k].get(), goal);
-    } else {
-      const auto& q = levels_[k + 1]->quotient();
-      q.project(starts_[k + 1].get(), starts_[k].get());
-      q.project(goals_[k + 1].get(), goals_[k].get());
-    }
+  auto start = projectDown(pdef->getStartState(0));
+  const std::string startWhy = checkOnLevels(start, "start");
+  if (!startWhy.empty()) {
+    planner.failureReason_ = startWhy;
+    return ob::PlannerStatus::INVALID_START;
   }
-  for (std::size_t k = K; k-- > 0;) {
-    const bool top = k + 1 == K;
-    const auto& si = spaces_[k];
-    if (!si->satisfiesBounds(starts_[k].get()) || !si->isValid(starts_[k].get())) {
-      planner.failureReason_ =
-          top ? "start state is invalid (out of bounds or in collision)"
-              : "start projected onto " + levelName(k) +
-                    " is invalid: the nested robot collides, so the levels do not nest";
-      return ob::PlannerStatus::INVALID_START;
+  std::vector<std::vector<spaces::OwnedState>> goals(K);
+  std::string goalWhy = full.empty() ? "no valid goal state could be drawn from the goal" : "";
+  for (const auto& g : full) {
+    auto projected = projectDown(g.get());
+    const std::string why = checkOnLevels(projected, "goal");
+    if (!why.empty()) {
+      if (goalWhy.empty()) goalWhy = why;
+      continue;
     }
-    if (!si->satisfiesBounds(goals_[k].get()) || !si->isValid(goals_[k].get())) {
-      planner.failureReason_ =
-          top ? "goal state is invalid (out of bounds or in collision)"
-              : "goal projected onto " + levelName(k) +
-                    " is invalid: the nested robot collides, so the levels do not nest";
-      return ob::PlannerStatus::INVALID_GOAL;
-    }
+    for (std::size_t k = 0; k < K; ++k) goals[k].push_back(std::move(projected[k]));
   }
+  if (goals.back().empty()) {
+    planner.failureReason_ = goalWhy;
+    return ob::PlannerStatus::INVALID_GOAL;
+  }
+  // A new query on roadmaps kept from an earlier one: each level forgets
+  // its start, goals and paths, and the old solutions are not solutions.
+  for (auto& level : levels_) level->endQuery();
+  if (initialised_ && query_.pdef == pdef.get()) pdef->clearSolutionPaths();
+  starts_ = std::move(start);
+  goals_ = std::move(goals);
+  query_ = describeQuery(*pdef);
+  queryCleared_ = false;
+  active_ = 0;
   initialised_ = true;
   return ob::PlannerStatus::UNKNOWN;
 }
 
 void QMP::Impl::activate(std::size_t k, const ob::PlannerTerminationCondition& ptc) {
-  levels_[k]->init(starts_[k].get(), goals_[k].get());
+  std::vector<const ob::State*> goals;
+  for (const auto& g : goals_[k]) goals.push_back(g.get());
+  levels_[k]->beginQuery(starts_[k].get(), goals, ptc);
   active_ = k + 1;
   if (k > 0) levels_[k]->onNewLowerPath(ptc);
 }
@@ -182,8 +297,9 @@ void QMP::Impl::reportLevels(const QMP& planner) const {
 
 ob::PlannerStatus QMP::Impl::solve(const ob::PlannerTerminationCondition& ptc, QMP& planner) {
   planner.failureReason_.clear();
-  if (!initialised_) {
-    const auto status = initialise(planner);
+  if (!initialised_ || queryCleared_ ||
+      !sameQuery(describeQuery(*planner.getProblemDefinition()))) {
+    const auto status = beginQuery(planner);
     if (status != ob::PlannerStatus::UNKNOWN) return status;
     activate(0, ptc);
   }
@@ -247,9 +363,10 @@ void QMP::Impl::exportData(ob::PlannerData& data) const {
       spaces_[K - 1]->copyState(exported_.back().get(), s);
       ob::PlannerDataVertex pv(exported_.back().get(), static_cast<int>(k + 1));
       const bool top = k + 1 == K;
-      if (top && v == 0) {
+      const auto& goals = levels_[k]->goals();
+      if (top && v == levels_[k]->start()) {
         index[v] = data.addStartVertex(pv);
-      } else if (top && v == 1) {
+      } else if (top && std::find(goals.begin(), goals.end(), v) != goals.end()) {
         index[v] = data.addGoalVertex(pv);
       } else {
         index[v] = data.addVertex(pv);
@@ -267,115 +384,15 @@ void QMP::Impl::exportData(ob::PlannerData& data) const {
 
 // --- QMP -------------------------------------------------------------------
 
-namespace {
-Metric parseMetric(const std::string& s) {
-  if (s == "graph") return Metric::Graph;
-  if (s == "plain") return Metric::Plain;
-  throw InputError("QMP parameter metric: unknown value '" + s + "' (known: graph, plain)");
-}
-ConnectStrategy parseConnect(const std::string& s) {
-  if (s == "graph") return ConnectStrategy::Graph;
-  if (s == "straight") return ConnectStrategy::Straight;
-  throw InputError("QMP parameter connect: unknown value '" + s + "' (known: graph, straight)");
-}
-ShareOf parseShareOf(const std::string& s) {
-  if (s == "work") return ShareOf::Work;
-  if (s == "turns") return ShareOf::Turns;
-  throw InputError("QMP parameter restriction_share_of: unknown value '" + s +
-                   "' (known: work, turns)");
-}
-}  // namespace
-
 QMP::QMP(std::vector<ob::SpaceInformationPtr> levels, const std::string& name)
     : ob::Planner(levels.empty() ? nullptr : levels.back(), name) {
   if (levels.empty()) throw InputError("QMP needs at least one level");
-  specs_.recognizedGoal = ob::GOAL_STATE;
+  specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
   specs_.approximateSolutions = false;
   specs_.optimizingPaths = false;
   impl_ = std::make_unique<Impl>(std::move(levels), settings_);
 
-  auto& p = params();
-  p.declareParam<unsigned>(
-      "nearest_neighbors", [this](unsigned v) { settings_.nearestNeighbors = std::max(1u, v); },
-      [this] { return settings_.nearestNeighbors; });
-  p.declareParam<std::string>(
-      "metric", [this](std::string v) { settings_.metric = parseMetric(v); },
-      [this] { return std::string(settings_.metric == Metric::Graph ? "graph" : "plain"); });
-  p.declareParam<std::string>(
-      "restriction_share_of",
-      [this](std::string v) { settings_.restrictionShareOf = parseShareOf(v); },
-      [this] {
-        return std::string(settings_.restrictionShareOf == ShareOf::Work ? "work" : "turns");
-      });
-  p.declareParam<std::string>(
-      "connect", [this](std::string v) { settings_.connect = parseConnect(v); },
-      [this] {
-        return std::string(settings_.connect == ConnectStrategy::Graph ? "graph" : "straight");
-      });
-  p.declareParam<double>(
-      "path_bias", [this](double v) { settings_.pathBias = std::clamp(v, 0.0, 1.0); },
-      [this] { return settings_.pathBias; });
-  p.declareParam<double>(
-      "path_bias_decay", [this](double v) { settings_.pathBiasDecay = std::max(1e-9, v); },
-      [this] { return settings_.pathBiasDecay; });
-  p.declareParam<double>(
-      "restriction_share",
-      [this](double v) { settings_.restrictionShare = std::clamp(v, 0.0, 1.0); },
-      [this] { return settings_.restrictionShare; });
-  p.declareParam<bool>(
-      "restriction_decay_after_widening",
-      [this](bool v) { settings_.restrictionDecayAfterWidening = v; },
-      [this] { return settings_.restrictionDecayAfterWidening; });
-  p.declareParam<double>(
-      "restriction_range",
-      [this](double v) { settings_.restrictionRange = std::clamp(v, 1e-6, 1.0); },
-      [this] { return settings_.restrictionRange; });
-  p.declareParam<double>(
-      "restriction_approximate_nn",
-      [this](double v) { settings_.restrictionApproximateNN = std::clamp(v, 0.0, 1.0); },
-      [this] { return settings_.restrictionApproximateNN; });
-  p.declareParam<double>(
-      "restriction_tube", [this](double v) { settings_.restrictionTube = v; },
-      [this] { return settings_.restrictionTube; });
-  p.declareParam<double>(
-      "restriction_decay", [this](double v) { settings_.restrictionDecay = std::max(1.0, v); },
-      [this] { return settings_.restrictionDecay; });
-  p.declareParam<unsigned>(
-      "restriction_widen", [this](unsigned v) { settings_.restrictionWiden = v; },
-      [this] { return settings_.restrictionWiden; });
-  p.declareParam<bool>(
-      "restriction_keep_trees", [this](bool v) { settings_.restrictionKeepTrees = v; },
-      [this] { return settings_.restrictionKeepTrees; });
-  p.declareParam<bool>(
-      "restriction_connect_from_last", [this](bool v) { settings_.restrictionConnectFromLast = v; },
-      [this] { return settings_.restrictionConnectFromLast; });
-  p.declareParam<double>(
-      "solved_level_weight", [this](double v) { settings_.solvedLevelWeight = std::max(1e-6, v); },
-      [this] { return settings_.solvedLevelWeight; });
-  p.declareParam<double>(
-      "path_bias_floor", [this](double v) { settings_.pathBiasFloor = std::clamp(v, 0.0, 1.0); },
-      [this] { return settings_.pathBiasFloor; });
-  p.declareParam<double>(
-      "path_epsilon", [this](double v) { settings_.pathEpsilon = v; },
-      [this] { return settings_.pathEpsilon; });
-  p.declareParam<double>(
-      "epsilon", [this](double v) { settings_.epsilon = std::max(0.0, v); },
-      [this] { return settings_.epsilon; });
-  p.declareParam<bool>(
-      "lift_path", [this](bool v) { settings_.liftPath = v; },
-      [this] { return settings_.liftPath; });
-  p.declareParam<unsigned>(
-      "side_step_tries", [this](unsigned v) { settings_.sideStepTries = v; },
-      [this] { return settings_.sideStepTries; });
-  p.declareParam<double>(
-      "side_step_radius", [this](double v) { settings_.sideStepRadius = std::max(0.0, v); },
-      [this] { return settings_.sideStepRadius; });
-  p.declareParam<unsigned>(
-      "side_step_points", [this](unsigned v) { settings_.maxSideStepPoints = v; },
-      [this] { return settings_.maxSideStepPoints; });
-  p.declareParam<bool>(
-      "connect_within_component", [this](bool v) { settings_.connectWithinComponent = v; },
-      [this] { return settings_.connectWithinComponent; });
+  declareParams(params(), settings_);
 
   for (std::size_t k = 0; k < impl_->spaces_.size(); ++k) {
     const std::string prefix = "level" + std::to_string(k + 1);
@@ -400,6 +417,17 @@ void QMP::clear() {
   ob::Planner::clear();
   impl_->reset();
   failureReason_.clear();
+}
+
+void QMP::clearQuery() {
+  ob::Planner::clear();  // the input states only; Planner::clearQuery() would call clear()
+  impl_->queryCleared_ = true;
+  failureReason_.clear();
+}
+
+void QMP::setSettings(const QMPSettings& s) {
+  s.validate();
+  settings_ = s;
 }
 
 ob::PlannerStatus QMP::solve(const ob::PlannerTerminationCondition& ptc) {

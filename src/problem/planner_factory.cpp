@@ -5,6 +5,7 @@
 #include <memory>
 #include <sstream>
 #include <utility>
+#include <vector>
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ProjectionEvaluator.h>
@@ -124,7 +125,14 @@ void checkQrrtSupports(const Problem& problem) {
 void applyParams(ob::Planner& planner, const std::string& name,
                  const std::map<std::string, std::string>& params) {
   ob::ParamSet& set = planner.params();
-  for (const auto& [key, value] : params) {
+  // A preset (QMP's `mode`) goes first, so that the other parameters given
+  // with it change it.
+  std::vector<std::pair<std::string, std::string>> ordered;
+  const auto preset = params.find("mode");
+  if (preset != params.end()) ordered.push_back(*preset);
+  for (const auto& entry : params)
+    if (entry.first != "mode") ordered.push_back(entry);
+  for (const auto& [key, value] : ordered) {
     if (!set.hasParam(key)) {
       std::vector<std::string> known;
       set.getParamNames(known);
@@ -135,6 +143,8 @@ void applyParams(ob::Planner& planner, const std::string& name,
     std::string why;
     try {
       accepted = set.setParam(key, value);
+    } catch (const InputError& e) {  // it names the parameter and its range
+      throw InputError("planner '" + name + "': " + e.what());
     } catch (const std::exception& e) {
       why = std::string(": ") + e.what();
     }
@@ -149,7 +159,9 @@ ob::PlannerPtr makeBare(const std::string& name, const Problem& problem,
   const ob::SpaceInformationPtr& full = problem.full();
   if (name == "qmp") {
     auto qmp = std::make_shared<qmp::planners::QMP>(problem.levelSpaces());
-    qmp->settings().epsilon = problem.epsilon;
+    qmp::planners::QMPSettings settings = qmp->settings();
+    settings.epsilon = problem.epsilon;
+    qmp->setSettings(settings);
     if (options.seed) qmp->setSeed(*options.seed);
     // QMP returns only certified paths: a segment that fails the fine
     // re-check leaves the roadmap and the search goes on.

@@ -93,25 +93,19 @@ TEST(PathRestriction, RebaseKeepsBothTreesAndRestartsTheCountsWhileResetDropsThe
   EXPECT_EQ(r.iterations(), 0u);
 }
 
-TEST(PathRestriction, EveryConnectionRuleJoinsTheTreesWithStepsOfAtMostTheRange) {
-  // Free space: whichever node the greedy connection steps from, and with
-  // exact or approximate nearest nodes, the trees meet, and the section
-  // runs from start to goal in steps of at most the range (0.05 of the
-  // extent, sqrt 2).
-  struct Rule {
-    bool fromLast;
-    double approximateNN;
-  };
-  for (const Rule rule : {Rule{true, 0.0}, Rule{false, 0.0}, Rule{true, 1.0}, Rule{false, 0.5}}) {
-    const std::string name = "from last: " + std::to_string(rule.fromLast) +
-                             ", approximate: " + std::to_string(rule.approximateNN);
+TEST(PathRestriction, ExactOrApproximateNearestNodesJoinTheTreesWithStepsOfAtMostTheRange) {
+  // Free space: with exact or approximate nearest nodes, the trees meet,
+  // and the section runs from start to goal in steps of at most the range
+  // (0.05 of the extent, sqrt 2).
+  for (const double approximateNN : {0.0, 0.5, 1.0}) {
+    const std::string name = "approximate: " + std::to_string(approximateNN);
     RestrictionFixture f([](const ob::State*) { return true; });
     PathRestriction& r = f.restriction();
     r.reset(f.start(), f.goal());
     const double range = 0.05 * f.upper()->getMaximumExtent();
     bool connected = false;
     for (int i = 0; i < 400 && !connected; ++i) {
-      connected = r.iterate(f.baseAt(), 0.0, range, rule.fromLast, rule.approximateNN);
+      connected = r.iterate(f.baseAt(), 0.0, range, approximateNN);
     }
     ASSERT_TRUE(connected) << name;
     std::vector<const ob::State*> states;

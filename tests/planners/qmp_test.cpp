@@ -161,7 +161,7 @@ TEST_F(QMPTest, SolvesHypercube6WithoutPathLiftingWithTheGraphOrPlainMetricAndCo
     auto levels = hypercube(6);
     QMP planner(levels);
     planner.setSeed(11);
-    planner.settings().liftPath = false;
+    ASSERT_TRUE(planner.params().setParam("lift_path", "0"));
     planner.params().setParam("connect", "graph");  // the paper's connect
     if (variant >= 1) planner.params().setParam("metric", "plain");
     if (variant >= 2) planner.params().setParam("connect", "straight");
@@ -177,7 +177,7 @@ TEST_F(QMPTest, TheRestrictionSearchAloneLiftsANonSpuriousLowerPath) {
   auto levels = hypercube(6);
   QMP planner(levels);
   planner.setSeed(5);
-  planner.settings().liftPath = false;
+  ASSERT_TRUE(planner.params().setParam("lift_path", "0"));
   ASSERT_TRUE(planner.params().setParam("restriction_share", "1"));
   ASSERT_TRUE(planner.params().setParam("restriction_decay", "1e12"));  // no decay
   ASSERT_NO_FATAL_FAILURE(expectSolvesHypercube(planner, levels, 6, 60.0, "restriction alone"));
@@ -263,7 +263,7 @@ qmp::planners::LevelStats wallLevel2(
       realLevel(2, [](const ob::State* s) { return std::abs(coord(s, 1) - 0.5) > 0.02; })};
   QMP planner(levels);
   planner.setSeed(3);
-  planner.settings().liftPath = false;
+  ASSERT_TRUE(planner.params().setParam("lift_path", "0"));
   for (const auto& [key, value] : params) EXPECT_TRUE(planner.params().setParam(key, value)) << key;
   planner.setProblemDefinition(problem(levels.back(), {0.1, 0.1}, {0.9, 0.9}));
   planner.setup();
@@ -325,7 +325,7 @@ TEST_F(QMPTest, RestrictionShareZeroIsThePapersSamplingOnly) {
   QMP planner(levels);
   planner.setSeed(2);
   ASSERT_TRUE(planner.params().setParam("restriction_share", "0"));
-  planner.settings().liftPath = false;
+  ASSERT_TRUE(planner.params().setParam("lift_path", "0"));
   planner.setProblemDefinition(problem(levels.back(), ones(5, 0.0), ones(5, 1.0)));
   planner.setup();
   ASSERT_EQ(planner.solve(60.0), ob::PlannerStatus::EXACT_SOLUTION) << planner.failureReason();
@@ -400,7 +400,7 @@ TEST_F(QMPTest, EveryRoadmapEdgeOfTheFullRobotIsValidAndVerticesAreTaggedByLevel
   auto levels = hypercube(4);
   QMP planner(levels);
   planner.setSeed(3);
-  planner.settings().liftPath = false;  // make the roadmaps grow by sampling
+  ASSERT_TRUE(planner.params().setParam("lift_path", "0"));  // make the roadmaps grow by sampling
   planner.setProblemDefinition(problem(levels.back(), ones(4, 0.0), ones(4, 1.0)));
   planner.setup();
   ASSERT_EQ(planner.solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);

@@ -17,7 +17,9 @@ TEST(DoubleL, QmpSolvesTheDefaultExampleWithAFixedSeedAndTheCertificateHolds) {
       qmp::problem::loadProblemFile(std::string(QMP_SOURCE_DIR) + "/examples/double_l.yaml");
   qmp::planners::QMP planner(problem.levelSpaces());
   planner.setSeed(1);
-  planner.settings().epsilon = problem.epsilon;
+  qmp::planners::QMPSettings settings = planner.settings();
+  settings.epsilon = problem.epsilon;
+  planner.setSettings(settings);
   planner.setPathCertifier([&](const og::PathGeometric& path) { return problem.certify(path).segment; });
   auto pdef = std::make_shared<ob::ProblemDefinition>(problem.full());
   pdef->setStartAndGoalStates(problem.startState(), problem.goalState());
