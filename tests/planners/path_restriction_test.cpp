@@ -67,7 +67,7 @@ class RestrictionFixture {
 
 }  // namespace
 
-TEST(PathRestriction, RebaseKeepsBothTreesAndRestartsTheCountsWhileResetDropsThem) {
+TEST(PathRestriction, RebaseKeepsBothTreesAndRestartsTheCountsWhileResetAndClearDropThem) {
   // A full wall at y = 0.5: the trees grow on either side and never meet.
   RestrictionFixture f([](const ob::State* s) { return std::abs(coord(s, 1) - 0.5) > 0.02; });
   PathRestriction& r = f.restriction();
@@ -91,6 +91,10 @@ TEST(PathRestriction, RebaseKeepsBothTreesAndRestartsTheCountsWhileResetDropsThe
   r.reset(f.start(), f.goal());
   EXPECT_EQ(r.nodes(), 2u);
   EXPECT_EQ(r.iterations(), 0u);
+
+  r.clear();  // a new query: no trees until the next reset
+  EXPECT_FALSE(r.active());
+  EXPECT_EQ(r.nodes(), 0u);
 }
 
 TEST(PathRestriction, ExactOrApproximateNearestNodesJoinTheTreesWithStepsOfAtMostTheRange) {

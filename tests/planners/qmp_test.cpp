@@ -1,12 +1,18 @@
 // QMP on small problems built here from OMPL spaces and lambdas (the
 // planner layer sees nothing else); the built-in problems are tested in
 // tests/problem.
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <limits>
+#include <tuple>
 #include <set>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <ompl/base/goals/GoalState.h>
+#include <ompl/base/goals/GoalStates.h>
+#include <ompl/base/terminationconditions/IterationTerminationCondition.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/prm/PRM.h>
@@ -123,15 +129,31 @@ void certifyWith(QMP& planner, const ob::SpaceInformationPtr& si,
 
 std::vector<double> ones(unsigned n, double v) { return std::vector<double>(n, v); }
 
+// Termination checks per solve, about ten times what the slowest run of
+// these seeds took (6-D: 197468 with the restriction alone; 8-D: 169;
+// 10-D: 509; the maze: 1415 for OMPL's PRM).
+constexpr unsigned kBudget6 = 2000000;
+constexpr unsigned kBudget8 = 20000;
+constexpr unsigned kBudget10 = 20000;
+constexpr unsigned kBudgetMaze = 20000;
+
+/// Solves with a budget of `checks` evaluations of the termination
+/// condition (the planner checks it once per growth and once per
+/// connection), so that a run does not depend on the clock.
+ob::PlannerStatus solveWithin(ob::Planner& planner, unsigned checks) {
+  ob::IterationTerminationCondition budget(checks);
+  return planner.solve(budget);
+}
+
 /// Certifies at 1 mm, solves the n-D hypercube from all 0 to all 1 within
-/// `seconds` and checks the path; `what` names the case in a failure.
+/// `checks` termination checks and checks the path; `what` names the case.
 void expectSolvesHypercube(QMP& planner, const std::vector<ob::SpaceInformationPtr>& levels,
-                           unsigned n, double seconds, const std::string& what) {
+                           unsigned n, unsigned checks, const std::string& what) {
   const auto valid = [n](const ob::State* s) { return hypercubeValid(s, n); };
   certifyWith(planner, levels.back(), valid);
   planner.setProblemDefinition(problem(levels.back(), ones(n, 0.0), ones(n, 1.0)));
   planner.setup();
-  ASSERT_EQ(planner.solve(seconds), ob::PlannerStatus::EXACT_SOLUTION)
+  ASSERT_EQ(solveWithin(planner, checks), ob::PlannerStatus::EXACT_SOLUTION)
       << what << ": " << planner.failureReason();
   auto path = planner.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
   expectValidPath(*path, levels.back(), valid);
@@ -152,7 +174,7 @@ TEST_F(QMPTest, SolvesHypercube10InFiveOfFiveSeedsWithValidPaths) {
     QMP planner(levels);
     planner.setSeed(seed);
     ASSERT_NO_FATAL_FAILURE(
-        expectSolvesHypercube(planner, levels, 10, 30.0, "seed " + std::to_string(seed)));
+        expectSolvesHypercube(planner, levels, 10, kBudget10, "seed " + std::to_string(seed)));
   }
 }
 
@@ -166,7 +188,7 @@ TEST_F(QMPTest, SolvesHypercube6WithoutPathLiftingWithTheGraphOrPlainMetricAndCo
     if (variant >= 1) planner.params().setParam("metric", "plain");
     if (variant >= 2) planner.params().setParam("connect", "straight");
     ASSERT_NO_FATAL_FAILURE(
-        expectSolvesHypercube(planner, levels, 6, 60.0, "variant " + std::to_string(variant)));
+        expectSolvesHypercube(planner, levels, 6, kBudget6, "variant " + std::to_string(variant)));
   }
 }
 
@@ -179,29 +201,13 @@ TEST_F(QMPTest, TheRestrictionSearchAloneLiftsANonSpuriousLowerPath) {
   planner.setSeed(5);
   ASSERT_TRUE(planner.params().setParam("lift_path", "0"));
   ASSERT_TRUE(planner.params().setParam("restriction_share", "1"));
-  ASSERT_TRUE(planner.params().setParam("restriction_decay", "1e12"));  // no decay
-  ASSERT_NO_FATAL_FAILURE(expectSolvesHypercube(planner, levels, 6, 60.0, "restriction alone"));
+  ASSERT_TRUE(planner.params().setParam("restriction_decay", "inf"));  // no decay
+  ASSERT_NO_FATAL_FAILURE(expectSolvesHypercube(planner, levels, 6, kBudget6, "restriction alone"));
   const auto stats = planner.levelStats();
   EXPECT_EQ(stats.front().restrictionIterations, 0u);  // level 1 has no lower path
   for (std::size_t k = 1; k < stats.size(); ++k) {
     EXPECT_GE(stats[k].restrictionConnected, 1u) << "level " << k + 1;
     EXPECT_EQ(stats[k].samples, 0u) << "level " << k + 1;
-  }
-}
-
-TEST_F(QMPTest, SolvesHypercube8WithTheRestrictionsTreesKeptOrDroppedAndEitherConnection) {
-  // Session 4's restriction (trees dropped for each new lower path, the
-  // greedy connection from the nearest node at every step) and the
-  // defaults: both solve, with valid paths, and the parameters read back.
-  for (const std::string value : {"0", "1"}) {
-    auto levels = hypercube(8);
-    QMP planner(levels);
-    planner.setSeed(4);
-    ASSERT_TRUE(planner.params().setParam("restriction_keep_trees", value));
-    ASSERT_TRUE(planner.params().setParam("restriction_connect_from_last", value));
-    EXPECT_EQ(planner.params().getParam("restriction_keep_trees")->getValue(), value);
-    EXPECT_EQ(planner.params().getParam("restriction_connect_from_last")->getValue(), value);
-    ASSERT_NO_FATAL_FAILURE(expectSolvesHypercube(planner, levels, 8, 60.0, "value " + value));
   }
 }
 
@@ -214,9 +220,9 @@ TEST_F(QMPTest, SolvesHypercube8WithExactOrApproximateNearestNodesInAFullTube) {
     QMP planner(levels);
     planner.setSeed(5);
     ASSERT_TRUE(planner.params().setParam("restriction_approximate_nn", value));
-    ASSERT_TRUE(planner.params().setParam("restriction_tube", "100"));
+    ASSERT_TRUE(planner.params().setParam("restriction_tube", "10000"));  // 100 at epsilon 0.01
     EXPECT_EQ(planner.params().getParam("restriction_approximate_nn")->getValue(), value);
-    ASSERT_NO_FATAL_FAILURE(expectSolvesHypercube(planner, levels, 8, 60.0, "value " + value));
+    ASSERT_NO_FATAL_FAILURE(expectSolvesHypercube(planner, levels, 8, kBudget8, "value " + value));
   }
 }
 
@@ -263,7 +269,7 @@ qmp::planners::LevelStats wallLevel2(
       realLevel(2, [](const ob::State* s) { return std::abs(coord(s, 1) - 0.5) > 0.02; })};
   QMP planner(levels);
   planner.setSeed(3);
-  ASSERT_TRUE(planner.params().setParam("lift_path", "0"));
+  EXPECT_TRUE(planner.params().setParam("lift_path", "0"));
   for (const auto& [key, value] : params) EXPECT_TRUE(planner.params().setParam(key, value)) << key;
   planner.setProblemDefinition(problem(levels.back(), {0.1, 0.1}, {0.9, 0.9}));
   planner.setup();
@@ -279,45 +285,18 @@ double restrictionWorkShare(const qmp::planners::LevelStats& level) {
 
 }  // namespace
 
-TEST_F(QMPTest, TheRestrictionShareIsAShareOfCheckWorkOrOfTurns) {
-  // By work (the default) the restriction does half of the level's check
-  // work; by turns it takes half of the level's growth calls.
-  for (const std::string of : {"work", "turns"}) {
-    const qmp::planners::LevelStats level2 = wallLevel2({{"restriction_share", "0.5"},
-                                                         {"restriction_decay", "1e12"},
-                                                         {"restriction_share_of", of}});
-    ASSERT_GT(level2.samples, 0u);
-    ASSERT_GT(level2.restrictionIterations, 0u);
-    const double workShare = restrictionWorkShare(level2);
-    const double turnShare = static_cast<double>(level2.restrictionIterations) /
-                             static_cast<double>(level2.restrictionIterations + level2.samples);
-    if (of == "work") {
-      EXPECT_NEAR(workShare, 0.5, 0.02) << "turn share " << turnShare;
-    } else {
-      EXPECT_NEAR(turnShare, 0.5, 0.05) << "work share " << workShare;
-    }
-  }
-  QMP planner(hypercube(3));
-  EXPECT_THROW(planner.params().setParam("restriction_share_of", "time"), qmp::InputError);
-}
-
-TEST_F(QMPTest, TheShareDecaysOnlyOnceTheTubeIsFullWithDecayAfterWidening) {
-  // With a decay after one iteration the restriction's share of the work
-  // falls far below 0.5; counted from the full tube (which takes 5
-  // doublings of 100000 iterations here, more than the run has), it stays.
-  double workShare[2] = {0.0, 0.0};
-  for (int afterWidening = 0; afterWidening < 2; ++afterWidening) {
-    const qmp::planners::LevelStats level2 =
-        wallLevel2({{"restriction_share", "0.5"},
-                    {"restriction_decay", "1"},
-                    {"restriction_widen", "100000"},
-                    {"restriction_decay_after_widening", afterWidening ? "1" : "0"}});
-    ASSERT_GT(level2.restrictionIterations, 0u);
-    ASSERT_LT(level2.restrictionIterations, 500000u);
-    workShare[afterWidening] = restrictionWorkShare(level2);
-  }
-  EXPECT_LT(workShare[0], 0.1);
-  EXPECT_NEAR(workShare[1], 0.5, 0.02);
+TEST_F(QMPTest, TheRestrictionShareIsAShareOfCheckWork) {
+  // The restriction does half of the level's check work with a share of
+  // 0.5 and no decay; with a decay after one iteration, far less.
+  const qmp::planners::LevelStats level2 =
+      wallLevel2({{"restriction_share", "0.5"}, {"restriction_decay", "inf"}});
+  ASSERT_GT(level2.samples, 0u);
+  ASSERT_GT(level2.restrictionIterations, 0u);
+  EXPECT_NEAR(restrictionWorkShare(level2), 0.5, 0.02);
+  const qmp::planners::LevelStats decayed =
+      wallLevel2({{"restriction_share", "0.5"}, {"restriction_decay", "1"}});
+  ASSERT_GT(decayed.restrictionIterations, 0u);
+  EXPECT_LT(restrictionWorkShare(decayed), 0.1);
 }
 
 TEST_F(QMPTest, RestrictionShareZeroIsThePapersSamplingOnly) {
@@ -328,7 +307,8 @@ TEST_F(QMPTest, RestrictionShareZeroIsThePapersSamplingOnly) {
   ASSERT_TRUE(planner.params().setParam("lift_path", "0"));
   planner.setProblemDefinition(problem(levels.back(), ones(5, 0.0), ones(5, 1.0)));
   planner.setup();
-  ASSERT_EQ(planner.solve(60.0), ob::PlannerStatus::EXACT_SOLUTION) << planner.failureReason();
+  ASSERT_EQ(solveWithin(planner, kBudget6), ob::PlannerStatus::EXACT_SOLUTION)
+      << planner.failureReason();
   for (const auto& level : planner.levelStats()) EXPECT_EQ(level.restrictionIterations, 0u);
 }
 
@@ -337,15 +317,15 @@ TEST_F(QMPTest, OneLevelIsPrmAndSolvesWhatOmplsPrmSolves) {
   og::PRM prm(si);
   prm.setProblemDefinition(problem(si, {0.05, 0.5}, {0.95, 0.5}));
   prm.setup();
-  ASSERT_EQ(prm.solve(ob::timedPlannerTerminationCondition(20.0)),
-            ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(solveWithin(prm, kBudgetMaze), ob::PlannerStatus::EXACT_SOLUTION);
 
   QMP qmp({si});
   qmp.setSeed(5);
   certifyWith(qmp, si, mazeValid);
   qmp.setProblemDefinition(problem(si, {0.05, 0.5}, {0.95, 0.5}));
   qmp.setup();
-  ASSERT_EQ(qmp.solve(20.0), ob::PlannerStatus::EXACT_SOLUTION) << qmp.failureReason();
+  ASSERT_EQ(solveWithin(qmp, kBudgetMaze), ob::PlannerStatus::EXACT_SOLUTION)
+      << qmp.failureReason();
   auto path = qmp.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
   expectValidPath(*path, si, mazeValid);
 }
@@ -358,7 +338,7 @@ TEST_F(QMPTest, TheSameSeedGivesTheSamePath) {
     planner.setSeed(42);
     planner.setProblemDefinition(problem(levels.back(), ones(5, 0.0), ones(5, 1.0)));
     planner.setup();
-    ASSERT_EQ(planner.solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(solveWithin(planner, kBudget6), ob::PlannerStatus::EXACT_SOLUTION);
     auto path = planner.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
     for (std::size_t i = 0; i < path->getStateCount(); ++i) {
       std::vector<double> v;
@@ -375,7 +355,7 @@ TEST_F(QMPTest, AnUnsolvableProblemTimesOut) {
   QMP planner({si});
   planner.setProblemDefinition(problem(si, {0.1, 0.5}, {0.9, 0.5}));
   planner.setup();
-  EXPECT_EQ(planner.solve(0.2), ob::PlannerStatus::TIMEOUT);
+  EXPECT_EQ(solveWithin(planner, 2000), ob::PlannerStatus::TIMEOUT);
   EXPECT_NE(planner.failureReason().find("timeout"), std::string::npos);
 }
 
@@ -385,14 +365,14 @@ TEST_F(QMPTest, AnInvalidStartOrGoalIsReportedAsSuch) {
     QMP planner(levels);
     planner.setProblemDefinition(problem(levels.back(), ones(4, 0.5), ones(4, 1.0)));
     planner.setup();
-    EXPECT_EQ(planner.solve(1.0), ob::PlannerStatus::INVALID_START);
+    EXPECT_EQ(solveWithin(planner, 100), ob::PlannerStatus::INVALID_START);
     EXPECT_NE(planner.failureReason().find("start"), std::string::npos);
   }
   {
     QMP planner(levels);
     planner.setProblemDefinition(problem(levels.back(), ones(4, 0.0), ones(4, 0.5)));
     planner.setup();
-    EXPECT_EQ(planner.solve(1.0), ob::PlannerStatus::INVALID_GOAL);
+    EXPECT_EQ(solveWithin(planner, 100), ob::PlannerStatus::INVALID_GOAL);
   }
 }
 
@@ -403,7 +383,7 @@ TEST_F(QMPTest, EveryRoadmapEdgeOfTheFullRobotIsValidAndVerticesAreTaggedByLevel
   ASSERT_TRUE(planner.params().setParam("lift_path", "0"));  // make the roadmaps grow by sampling
   planner.setProblemDefinition(problem(levels.back(), ones(4, 0.0), ones(4, 1.0)));
   planner.setup();
-  ASSERT_EQ(planner.solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(solveWithin(planner, kBudget6), ob::PlannerStatus::EXACT_SOLUTION);
   ob::PlannerData data(levels.back());
   planner.getPlannerData(data);
   std::set<int> tags;
@@ -444,12 +424,282 @@ TEST(QMP, LevelsThatAreNotQuotientsAreRejectedNamingBothSpaces) {
   }
 }
 
-TEST(QMP, UnknownParameterValuesAreErrors) {
-  auto levels = hypercube(3);
-  QMP planner(levels);
-  EXPECT_THROW(planner.params().setParam("metric", "geodesic"), qmp::InputError);
+// --- parameters -------------------------------------------------------------
+
+TEST(QMP, EveryParameterHasARangeAndValuesOutsideItAreInputErrorsNamingIt) {
+  QMP planner(hypercube(3));
+  std::vector<std::string> names;
+  planner.params().getParamNames(names);
+  EXPECT_GE(names.size(), 20u);
+  for (const auto& name : names) {
+    EXPECT_FALSE(planner.params().getParam(name)->getRangeSuggestion().empty()) << name;
+  }
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"restriction_share", "-1"}, {"epsilon", "0"},          {"epsilon", "-1"},
+      {"side_step_tries", "-5"},   {"epsilon", "abc"},        {"epsilon", "nan"},
+      {"nearest_neighbors", "0"},  {"nearest_neighbors", "5x"}, {"path_bias", "1.5"},
+      {"restriction_max_doublings", "31"}, {"lift_path", "yes"}, {"mode", "fast"},
+      {"metric", "geodesic"},      {"candidate_factor", ""}};
+  for (const auto& [key, value] : bad) {
+    const std::string before = planner.params().getParam(key)->getValue();
+    try {
+      planner.params().setParam(key, value);
+      ADD_FAILURE() << key << "=" << value << " was accepted";
+    } catch (const qmp::InputError& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find("'" + key + "'"), std::string::npos) << msg;
+      EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    }
+    EXPECT_EQ(planner.params().getParam(key)->getValue(), before) << key << " changed";
+  }
   EXPECT_TRUE(planner.params().setParam("nearest_neighbors", "7"));
   EXPECT_EQ(planner.settings().nearestNeighbors, 7u);
-  EXPECT_TRUE(planner.params().setParam("lift_path", "0"));
-  EXPECT_FALSE(planner.settings().liftPath);
+  EXPECT_TRUE(planner.params().setParam("epsilon", "0.25"));
+  EXPECT_DOUBLE_EQ(planner.settings().epsilon, 0.25);
+  EXPECT_TRUE(planner.params().setParam("restriction_decay", "inf"));
+  EXPECT_EQ(planner.params().getParam("restriction_decay")->getValue(), "inf");
+}
+
+TEST(QMP, SetSettingsChecksTheRangesAndChangesNothingOnAnError) {
+  QMP planner(hypercube(3));
+  qmp::planners::QMPSettings s = planner.settings();
+  s.restriction.share = 2.0;
+  s.nearestNeighbors = 3;
+  EXPECT_THROW(planner.setSettings(s), qmp::InputError);
+  EXPECT_EQ(planner.settings().nearestNeighbors, 10u);
+  s.restriction.share = 0.5;
+  planner.setSettings(s);
+  EXPECT_EQ(planner.params().getParam("restriction_share")->getValue(), "0.5");
+  EXPECT_EQ(planner.params().getParam("nearest_neighbors")->getValue(), "3");
+}
+
+TEST(QMP, ModePaperTurnsOffEveryPartBeyondThePaper) {
+  QMP planner(hypercube(3));
+  auto& p = planner.params();
+  EXPECT_EQ(p.getParam("mode")->getValue(), "default");
+  ASSERT_TRUE(p.setParam("mode", "paper"));
+  EXPECT_EQ(p.getParam("mode")->getValue(), "paper");
+  EXPECT_EQ(p.getParam("restriction_share")->getValue(), "0");
+  EXPECT_EQ(p.getParam("lift_path")->getValue(), "0");
+  EXPECT_EQ(p.getParam("connect")->getValue(), "graph");
+  EXPECT_EQ(p.getParam("metric")->getValue(), "graph");
+  EXPECT_EQ(p.getParam("solved_level_weight")->getValue(), "1");
+  EXPECT_EQ(p.getParam("connect_within_component")->getValue(), "1");
+  EXPECT_TRUE(planner.settings().isPaper());
+  ASSERT_TRUE(p.setParam("lift_path", "1"));  // one part back: no longer the paper's
+  EXPECT_EQ(p.getParam("mode")->getValue(), "default");
+  ASSERT_TRUE(p.setParam("mode", "default"));
+  EXPECT_EQ(p.getParam("restriction_share")->getValue(), "0.95");
+  EXPECT_EQ(p.getParam("connect")->getValue(), "straight");
+  EXPECT_EQ(p.getParam("solved_level_weight")->getValue(), "4");
+}
+
+TEST_F(QMPTest, ModePaperSolvesHypercube6WithoutRestrictionSearchOrLifting) {
+  auto levels = hypercube(6);
+  QMP planner(levels);
+  planner.setSeed(3);
+  ASSERT_TRUE(planner.params().setParam("mode", "paper"));
+  ASSERT_NO_FATAL_FAILURE(expectSolvesHypercube(planner, levels, 6, kBudget6, "paper"));
+  for (const auto& level : planner.levelStats()) {
+    EXPECT_EQ(level.restrictionIterations, 0u);
+    EXPECT_EQ(level.lifts, 0u);
+  }
+}
+
+TEST(RestrictionSchedule, TheShareDecaysAndTheTubeDoublesUpToTheExtent) {
+  qmp::planners::RestrictionSchedule r;  // share 0.95, decay 20000, tube 6, widen 2000, 12
+  EXPECT_DOUBLE_EQ(r.shareAt(0), 0.95);
+  EXPECT_DOUBLE_EQ(r.shareAt(20000), 0.475);
+  const double eps = 0.01, extent = 1.0;
+  EXPECT_DOUBLE_EQ(r.tubeAt(0, eps, extent), 0.06);
+  EXPECT_DOUBLE_EQ(r.tubeAt(1999, eps, extent), 0.06);
+  EXPECT_DOUBLE_EQ(r.tubeAt(2000, eps, extent), 0.12);
+  EXPECT_DOUBLE_EQ(r.tubeAt(8000, eps, extent), 0.96);
+  EXPECT_DOUBLE_EQ(r.tubeAt(10000, eps, extent), 1.0);  // 1.92, capped at the extent
+  EXPECT_FALSE(r.fullAt(9999, eps, extent));           // 0.06 needs 5 doublings to pass 1
+  EXPECT_TRUE(r.fullAt(10000, eps, extent));
+  r.maxDoublings = 2;
+  EXPECT_DOUBLE_EQ(r.tubeAt(100000, eps, extent), 0.24);
+  EXPECT_TRUE(r.fullAt(4000, eps, extent));  // as wide as it gets
+  r.widen = 0;
+  EXPECT_DOUBLE_EQ(r.tubeAt(100000, eps, extent), 0.06);
+  EXPECT_FALSE(r.fullAt(100000, eps, extent));
+}
+
+// --- queries and goals ------------------------------------------------------
+
+namespace {
+
+/// The path's first and last states.
+std::pair<std::vector<double>, std::vector<double>> ends(const QMP& planner,
+                                                         const ob::SpaceInformationPtr& si) {
+  const auto* path = planner.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
+  std::vector<double> a, b;
+  si->getStateSpace()->copyToReals(a, path->getState(0));
+  si->getStateSpace()->copyToReals(b, path->getState(path->getStateCount() - 1));
+  return {a, b};
+}
+
+/// Each level's roadmap vertices (PlannerData tags them by level), as the
+/// reals of the level's own space: level t of the hypercube is R^(t+1) (the
+/// rest is the start's, which PlannerData lifts them with).
+std::map<int, std::vector<std::vector<double>>> roadmapStates(const QMP& planner,
+                                                              const ob::SpaceInformationPtr& si) {
+  ob::PlannerData data(si);
+  planner.getPlannerData(data);
+  std::map<int, std::vector<std::vector<double>>> out;
+  for (unsigned i = 0; i < data.numVertices(); ++i) {
+    std::vector<double> v;
+    si->getStateSpace()->copyToReals(v, data.getVertex(i).getState());
+    const int tag = data.getVertex(i).getTag();
+    v.resize(std::min<std::size_t>(v.size(), static_cast<std::size_t>(tag) + 1));
+    out[tag].push_back(v);
+  }
+  return out;
+}
+
+/// The hypercube's corridor region around all 1: states within `radius`
+/// of it along the last coordinate's edge, drawn uniformly on that segment.
+class CornerRegion : public ob::GoalSampleableRegion {
+ public:
+  CornerRegion(const ob::SpaceInformationPtr& si, unsigned n) : ob::GoalSampleableRegion(si), n_(n) {
+    setThreshold(1e-9);
+  }
+  double distanceGoal(const ob::State* s) const override {
+    // Distance to the segment {1, ..., 1, t}, t in [0.9, 1].
+    double d2 = 0.0;
+    for (unsigned i = 0; i + 1 < n_; ++i) d2 += std::pow(coord(s, i) - 1.0, 2);
+    const double last = coord(s, n_ - 1);
+    if (last < 0.9) d2 += std::pow(0.9 - last, 2);
+    if (last > 1.0) d2 += std::pow(last - 1.0, 2);
+    return std::sqrt(d2);
+  }
+  void sampleGoal(ob::State* s) const override {
+    auto* v = s->as<ob::RealVectorStateSpace::StateType>();
+    for (unsigned i = 0; i + 1 < n_; ++i) v->values[i] = 1.0;
+    v->values[n_ - 1] = rng_.uniformReal(0.9, 1.0);
+  }
+  unsigned maxSampleCount() const override { return std::numeric_limits<unsigned>::max(); }
+
+ private:
+  unsigned n_;
+  mutable ompl::RNG rng_{7};
+};
+
+}  // namespace
+
+TEST_F(QMPTest, ASecondQueryReusesTheRoadmapsAndAnswersTheNewStartAndGoal) {
+  const unsigned n = 5;
+  auto levels = hypercube(n);
+  const auto valid = [n](const ob::State* s) { return hypercubeValid(s, n); };
+  QMP planner(levels);
+  planner.setSeed(6);
+  certifyWith(planner, levels.back(), valid);
+  planner.setProblemDefinition(problem(levels.back(), ones(n, 0.0), ones(n, 1.0)));
+  planner.setup();
+  ASSERT_EQ(solveWithin(planner, kBudget6), ob::PlannerStatus::EXACT_SOLUTION);
+  const auto first = planner.levelStats();
+  const auto firstRoadmaps = roadmapStates(planner, levels.back());
+
+  // Back again, with a new problem definition and no clear().
+  std::vector<double> mid = ones(n, 1.0);
+  mid[n - 1] = 0.05;  // on the corridor's last leg
+  planner.setProblemDefinition(problem(levels.back(), ones(n, 1.0), mid));
+  ASSERT_EQ(solveWithin(planner, kBudget6), ob::PlannerStatus::EXACT_SOLUTION)
+      << planner.failureReason();
+  auto [a, b] = ends(planner, levels.back());
+  EXPECT_EQ(a, ones(n, 1.0));
+  EXPECT_EQ(b, mid);
+  const auto second = planner.levelStats();
+  ASSERT_EQ(second.size(), first.size());
+  // Every level's first roadmap is still there, the same vertices first.
+  const auto secondRoadmaps = roadmapStates(planner, levels.back());
+  ASSERT_EQ(secondRoadmaps.size(), firstRoadmaps.size());
+  for (const auto& [tag, states] : firstRoadmaps) {
+    const auto& now = secondRoadmaps.at(tag);
+    ASSERT_GE(now.size(), states.size() + 2) << "level " << tag;
+    EXPECT_TRUE(std::equal(states.begin(), states.end(), now.begin())) << "level " << tag;
+  }
+  expectValidPath(*planner.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>(),
+                  levels.back(), valid);
+
+  // clearQuery() with the same problem definition, its start changed.
+  planner.clearQuery();
+  auto pdef = planner.getProblemDefinition();
+  pdef->clearStartStates();
+  ob::ScopedState<> start(levels.back()->getStateSpace());
+  start = ones(n, 0.0);
+  pdef->addStartState(start);
+  ASSERT_EQ(solveWithin(planner, kBudget6), ob::PlannerStatus::EXACT_SOLUTION)
+      << planner.failureReason();
+  std::tie(a, b) = ends(planner, levels.back());
+  EXPECT_EQ(a, ones(n, 0.0));
+  EXPECT_EQ(b, mid);
+  EXPECT_EQ(pdef->getSolutionCount(), 1u) << "the old query's path was dropped";
+}
+
+TEST_F(QMPTest, GoalStatesWithAnInvalidAndTwoValidGoalsEndsAtAValidOne) {
+  const unsigned n = 4;
+  auto levels = hypercube(n);
+  QMP planner(levels);
+  planner.setSeed(2);
+  auto pdef = std::make_shared<ob::ProblemDefinition>(levels.back());
+  ob::ScopedState<> s(levels.back()->getStateSpace());
+  s = ones(n, 0.0);
+  pdef->addStartState(s);
+  auto goals = std::make_shared<ob::GoalStates>(levels.back());
+  std::vector<std::vector<double>> targets = {ones(n, 0.5), ones(n, 1.0), ones(n, 1.0)};
+  targets[2][n - 1] = 0.5;  // 1, 1, 1, 0.5: on the last leg
+  for (const auto& t : targets) {
+    s = t;
+    goals->addState(s);
+  }
+  pdef->setGoal(goals);
+  planner.setProblemDefinition(pdef);
+  planner.setup();
+  ASSERT_EQ(solveWithin(planner, kBudget6), ob::PlannerStatus::EXACT_SOLUTION)
+      << planner.failureReason();
+  const auto [a, b] = ends(planner, levels.back());
+  EXPECT_EQ(a, ones(n, 0.0));
+  EXPECT_TRUE(b == targets[1] || b == targets[2]);
+  EXPECT_GE(planner.levelStats().back().vertices, 4u);  // the start and three goals
+  expectValidPath(*pdef->getSolutionPath()->as<og::PathGeometric>(), levels.back(),
+                  [n](const ob::State* st) { return hypercubeValid(st, n); });
+
+  // All goals invalid: INVALID_GOAL, naming the goal.
+  QMP other(levels);
+  auto bad = std::make_shared<ob::ProblemDefinition>(levels.back());
+  s = ones(n, 0.0);
+  bad->addStartState(s);
+  auto badGoals = std::make_shared<ob::GoalStates>(levels.back());
+  s = ones(n, 0.5);
+  badGoals->addState(s);
+  bad->setGoal(badGoals);
+  other.setProblemDefinition(bad);
+  other.setup();
+  EXPECT_EQ(solveWithin(other, 100), ob::PlannerStatus::INVALID_GOAL);
+  EXPECT_NE(other.failureReason().find("goal"), std::string::npos);
+}
+
+TEST_F(QMPTest, ASampleableGoalRegionIsSampledAndProjectedOntoTheLowerLevels) {
+  const unsigned n = 5;
+  auto levels = hypercube(n);
+  QMP planner(levels);
+  planner.setSeed(4);
+  ASSERT_TRUE(planner.params().setParam("goal_samples", "3"));
+  auto pdef = std::make_shared<ob::ProblemDefinition>(levels.back());
+  ob::ScopedState<> s(levels.back()->getStateSpace());
+  s = ones(n, 0.0);
+  pdef->addStartState(s);
+  auto region = std::make_shared<CornerRegion>(levels.back(), n);
+  pdef->setGoal(region);
+  planner.setProblemDefinition(pdef);
+  planner.setup();
+  ASSERT_EQ(solveWithin(planner, kBudget6), ob::PlannerStatus::EXACT_SOLUTION)
+      << planner.failureReason();
+  const auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
+  EXPECT_TRUE(region->isSatisfied(path->getState(path->getStateCount() - 1)));
+  // Three goal vertices on every level (with the start: at least four).
+  for (const auto& level : planner.levelStats()) EXPECT_GE(level.vertices, 4u);
+  expectValidPath(*path, levels.back(), [n](const ob::State* st) { return hypercubeValid(st, n); });
 }
