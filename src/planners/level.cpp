@@ -61,7 +61,8 @@ void Level::beginQuery(const ob::State* start, const std::vector<const ob::State
   start_ = add(start, lower_ ? GraphPoint::atVertex(lower_->start_) : GraphPoint{});
   goals_.clear();
   for (std::size_t j = 0; j < goals.size(); ++j) {
-    goals_.push_back(add(goals[j], lower_ ? GraphPoint::atVertex(lower_->goals_[j]) : GraphPoint{}));
+    goals_.push_back(
+        add(goals[j], lower_ ? GraphPoint::atVertex(lower_->goals_[j]) : GraphPoint{}));
   }
   publish();
 }

@@ -57,7 +57,7 @@ class QMP::Impl {
   ompl::RNG rng_;
   std::vector<std::unique_ptr<AtomicStats>> progress_;
   std::vector<std::unique_ptr<Level>> levels_;
-  std::vector<spaces::OwnedState> starts_;               // q^I_k
+  std::vector<spaces::OwnedState> starts_;              // q^I_k
   std::vector<std::vector<spaces::OwnedState>> goals_;  // the q^G_k, one per goal state
   std::size_t active_{0};
   bool initialised_{false};

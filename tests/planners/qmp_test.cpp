@@ -3,17 +3,17 @@
 // tests/problem.
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <limits>
-#include <tuple>
+#include <map>
 #include <set>
 #include <string>
+#include <tuple>
 
 #include <gtest/gtest.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/goals/GoalStates.h>
-#include <ompl/base/terminationconditions/IterationTerminationCondition.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/terminationconditions/IterationTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/prm/PRM.h>
 #include <ompl/util/Console.h>
@@ -435,10 +435,12 @@ TEST(QMP, EveryParameterHasARangeAndValuesOutsideItAreInputErrorsNamingIt) {
     EXPECT_FALSE(planner.params().getParam(name)->getRangeSuggestion().empty()) << name;
   }
   const std::vector<std::pair<std::string, std::string>> bad = {
-      {"restriction_share", "-1"}, {"epsilon", "0"},          {"epsilon", "-1"},
-      {"side_step_tries", "-5"},   {"epsilon", "abc"},        {"epsilon", "nan"},
-      {"nearest_neighbors", "0"},  {"nearest_neighbors", "5x"}, {"path_bias", "1.5"},
-      {"restriction_max_doublings", "31"}, {"lift_path", "yes"}, {"mode", "fast"},
+      {"restriction_share", "-1"}, {"epsilon", "0"},
+      {"epsilon", "-1"},           {"side_step_tries", "-5"},
+      {"epsilon", "abc"},          {"epsilon", "nan"},
+      {"nearest_neighbors", "0"},  {"nearest_neighbors", "5x"},
+      {"path_bias", "1.5"},        {"restriction_max_doublings", "31"},
+      {"lift_path", "yes"},        {"mode", "fast"},
       {"metric", "geodesic"},      {"candidate_factor", ""}};
   for (const auto& [key, value] : bad) {
     const std::string before = planner.params().getParam(key)->getValue();
@@ -516,7 +518,7 @@ TEST(RestrictionSchedule, TheShareDecaysAndTheTubeDoublesUpToTheExtent) {
   EXPECT_DOUBLE_EQ(r.tubeAt(2000, eps, extent), 0.12);
   EXPECT_DOUBLE_EQ(r.tubeAt(8000, eps, extent), 0.96);
   EXPECT_DOUBLE_EQ(r.tubeAt(10000, eps, extent), 1.0);  // 1.92, capped at the extent
-  EXPECT_FALSE(r.fullAt(9999, eps, extent));           // 0.06 needs 5 doublings to pass 1
+  EXPECT_FALSE(r.fullAt(9999, eps, extent));            // 0.06 needs 5 doublings to pass 1
   EXPECT_TRUE(r.fullAt(10000, eps, extent));
   r.maxDoublings = 2;
   EXPECT_DOUBLE_EQ(r.tubeAt(100000, eps, extent), 0.24);
@@ -562,7 +564,8 @@ std::map<int, std::vector<std::vector<double>>> roadmapStates(const QMP& planner
 /// of it along the last coordinate's edge, drawn uniformly on that segment.
 class CornerRegion : public ob::GoalSampleableRegion {
  public:
-  CornerRegion(const ob::SpaceInformationPtr& si, unsigned n) : ob::GoalSampleableRegion(si), n_(n) {
+  CornerRegion(const ob::SpaceInformationPtr& si, unsigned n)
+      : ob::GoalSampleableRegion(si), n_(n) {
     setThreshold(1e-9);
   }
   double distanceGoal(const ob::State* s) const override {

@@ -1,7 +1,8 @@
 // The default example end to end: QMP on automatic levels, the path
-// certified at 2 mm.
+// certified at 2 mm, within a count of termination checks.
 #include <gtest/gtest.h>
 #include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/terminationconditions/IterationTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 
@@ -20,12 +21,14 @@ TEST(DoubleL, QmpSolvesTheDefaultExampleWithAFixedSeedAndTheCertificateHolds) {
   qmp::planners::QMPSettings settings = planner.settings();
   settings.epsilon = problem.epsilon;
   planner.setSettings(settings);
-  planner.setPathCertifier([&](const og::PathGeometric& path) { return problem.certify(path).segment; });
+  planner.setPathCertifier(
+      [&](const og::PathGeometric& path) { return problem.certify(path).segment; });
   auto pdef = std::make_shared<ob::ProblemDefinition>(problem.full());
   pdef->setStartAndGoalStates(problem.startState(), problem.goalState());
   planner.setProblemDefinition(pdef);
   planner.setup();
-  const auto status = planner.solve(60.0);
+  ob::IterationTerminationCondition checks(200000);  // the run takes 10226
+  const auto status = planner.solve(checks);
   ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << planner.failureReason();
   const auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
   const auto certificate = problem.certify(*path);

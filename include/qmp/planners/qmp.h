@@ -61,15 +61,15 @@ struct QMPSettings {
   /// candidate_factor: the graph metric re-ranks this many times R nearest
   /// candidates of the plain metric.
   unsigned candidateFactor{3};
-  Metric metric{Metric::Graph};                       ///< metric: graph (paper) or plain
+  Metric metric{Metric::Graph};                        ///< metric: graph (paper) or plain
   ConnectStrategy connect{ConnectStrategy::Straight};  ///< connect: straight, or graph (paper)
-  double pathBias{0.8};         ///< path_bias: heuristic (a), P(sample on p_{k-1}) at first
-  double pathBiasDecay{500.0};  ///< path_bias_decay: bias / (1 + n / decay) after n samples
-  double epsilon{0.01};         ///< epsilon: heuristic (b), the thickening radius
-  bool liftPath{true};          ///< lift_path: lift p_{k-1} in three fibre orders
-  unsigned sideStepTries{8};    ///< side_step_tries: side steps per blocked point
-  double sideStepRadius{0.25};  ///< side_step_radius: their radius, fibre units
-  unsigned maxSideStepPoints{4};  ///< side_step_points: blocked points per lift order
+  double pathBias{0.8};               ///< path_bias: heuristic (a), P(sample on p_{k-1}) at first
+  double pathBiasDecay{500.0};        ///< path_bias_decay: bias / (1 + n / decay) after n samples
+  double epsilon{0.01};               ///< epsilon: heuristic (b), the thickening radius
+  bool liftPath{true};                ///< lift_path: lift p_{k-1} in three fibre orders
+  unsigned sideStepTries{8};          ///< side_step_tries: side steps per blocked point
+  double sideStepRadius{0.25};        ///< side_step_radius: their radius, fibre units
+  unsigned maxSideStepPoints{4};      ///< side_step_points: blocked points per lift order
   bool connectWithinComponent{true};  ///< connect_within_component: Algorithm 2's edges
   RestrictionSchedule restriction;    ///< restriction_share, _decay, _tube, _widen, ...
   double restrictionRange{0.05};      ///< restriction_range: step, fraction of M_k's extent
