@@ -32,29 +32,27 @@ done
 
 dl=benchmarks/double_l/double_l.yaml
 kuka=benchmarks/kuka/kuka_primitive.yaml
-# name | problem file | parameters
+# name | problem file | parameters. no-thickening keeps the restriction's
+# first tube at the default 0.06 (6 epsilon at epsilon 0.01) while the
+# roadmap's thickening radius becomes 1e-6.
 variants=(
   "default|$dl|"
   "no-path-bias|$dl|path_bias=0"
-  "no-thickening|$dl|epsilon=0"
+  "no-thickening|$dl|epsilon=1e-6 restriction_tube=60000"
   "no-inflation|benchmarks/double_l/double_l_no_inflation.yaml|"
   "graph-metric-graph-connect|$dl|connect=graph"
   "plain-metric-straight-connect|$dl|metric=plain"
   "no-lifting|$dl|lift_path=0"
   "no-restriction-search|$dl|restriction_share=0"
   "sparse-roadmap|$dl|connect_within_component=0"
-  "restriction-share-of-turns|$dl|restriction_share_of=turns"
   "paper-queue|$dl|solved_level_weight=1"
-  "restriction-trees-dropped|$dl|restriction_keep_trees=0 restriction_connect_from_last=0"
-  "paper|$dl|restriction_share=0 lift_path=0 connect=graph solved_level_weight=1"
+  "paper|$dl|mode=paper"
   "auto-levels|benchmarks/double_l/double_l_auto.yaml|"
   "kuka-default|$kuka|"
   "kuka-no-widening|$kuka|restriction_widen=0"
   "kuka-no-restriction-search|$kuka|restriction_share=0"
-  "kuka-restriction-share-of-turns|$kuka|restriction_share_of=turns"
   "kuka-paper-queue|$kuka|solved_level_weight=1"
-  "kuka-restriction-trees-dropped|$kuka|restriction_keep_trees=0 restriction_connect_from_last=0"
-  "kuka-paper|$kuka|restriction_share=0 lift_path=0 connect=graph solved_level_weight=1"
+  "kuka-paper|$kuka|mode=paper"
 )
 
 cd "$root"
