@@ -38,13 +38,16 @@ enum class ConnectStrategy { Graph, Straight };
 /// The restriction search over one lower solution path p_{k-1}, as a
 /// function of n, its iterations since p_{k-1} arrived.
 struct RestrictionSchedule {
-  double share{0.95};         ///< its share of the level's check work at n = 0 (0: off)
-  double decay{20000.0};      ///< share(n) = share / (1 + n / decay)
-  double tube{6.0};           ///< first tube radius, in units of epsilon
-  unsigned widen{2000};       ///< the tube doubles every `widen` iterations (0: never)
-  unsigned maxDoublings{12};  ///< ... at most this many times, and up to the lower extent
-  /// Once the tube spans the lower space: the probability that a
-  /// nearest-node query is approximate (the nearest of about sqrt(n) nodes).
+  double share{0.95};     ///< restriction_share: share of the level's check work at n = 0 (0: off)
+  double decay{20000.0};  ///< restriction_decay: share(n) = share / (1 + n / decay)
+  double tube{6.0};       ///< restriction_tube: first tube radius, in units of epsilon
+  unsigned widen{2000};   ///< restriction_widen: doubles the tube every `widen` iterations
+  /// restriction_max_doublings: at most this many doublings (widen 0: none), never
+  /// wider than the lower space's extent.
+  unsigned maxDoublings{12};
+  /// restriction_approximate_nn: once the tube spans the lower space, the
+  /// probability that a nearest-node query is approximate (the nearest of
+  /// about sqrt(n) nodes).
   double approximateNN{0.5};
 
   double shareAt(std::size_t n) const;
@@ -71,7 +74,7 @@ struct QMPSettings {
   double sideStepRadius{0.25};        ///< side_step_radius: their radius, fibre units
   unsigned maxSideStepPoints{4};      ///< side_step_points: blocked points per lift order
   bool connectWithinComponent{true};  ///< connect_within_component: Algorithm 2's edges
-  RestrictionSchedule restriction;    ///< restriction_share, _decay, _tube, _widen, ...
+  RestrictionSchedule restriction;    ///< the restriction search over p_{k-1}
   double restrictionRange{0.05};      ///< restriction_range: step, fraction of M_k's extent
   double solvedLevelWeight{4.0};      ///< solved_level_weight: density factor of solved levels
   unsigned pathRefreshInterval{64};   ///< path_refresh: growths between updates of p_k
