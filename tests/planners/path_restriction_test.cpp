@@ -67,7 +67,7 @@ class RestrictionFixture {
 
 }  // namespace
 
-TEST(PathRestriction, RebaseKeepsBothTreesAndRestartsTheCountsWhileResetDropsThem) {
+TEST(PathRestriction, RebaseKeepsBothTreesAndRestartsTheCountsWhileResetAndClearDropThem) {
   // A full wall at y = 0.5: the trees grow on either side and never meet.
   RestrictionFixture f([](const ob::State* s) { return std::abs(coord(s, 1) - 0.5) > 0.02; });
   PathRestriction& r = f.restriction();
@@ -91,27 +91,25 @@ TEST(PathRestriction, RebaseKeepsBothTreesAndRestartsTheCountsWhileResetDropsThe
   r.reset(f.start(), f.goal());
   EXPECT_EQ(r.nodes(), 2u);
   EXPECT_EQ(r.iterations(), 0u);
+
+  r.clear();  // a new query: no trees until the next reset
+  EXPECT_FALSE(r.active());
+  EXPECT_EQ(r.nodes(), 0u);
 }
 
-TEST(PathRestriction, EveryConnectionRuleJoinsTheTreesWithStepsOfAtMostTheRange) {
-  // Free space: whichever node the greedy connection steps from, and with
-  // exact or approximate nearest nodes, the trees meet, and the section
-  // runs from start to goal in steps of at most the range (0.05 of the
-  // extent, sqrt 2).
-  struct Rule {
-    bool fromLast;
-    double approximateNN;
-  };
-  for (const Rule rule : {Rule{true, 0.0}, Rule{false, 0.0}, Rule{true, 1.0}, Rule{false, 0.5}}) {
-    const std::string name = "from last: " + std::to_string(rule.fromLast) +
-                             ", approximate: " + std::to_string(rule.approximateNN);
+TEST(PathRestriction, ExactOrApproximateNearestNodesJoinTheTreesWithStepsOfAtMostTheRange) {
+  // Free space: with exact or approximate nearest nodes, the trees meet,
+  // and the section runs from start to goal in steps of at most the range
+  // (0.05 of the extent, sqrt 2).
+  for (const double approximateNN : {0.0, 0.5, 1.0}) {
+    const std::string name = "approximate: " + std::to_string(approximateNN);
     RestrictionFixture f([](const ob::State*) { return true; });
     PathRestriction& r = f.restriction();
     r.reset(f.start(), f.goal());
     const double range = 0.05 * f.upper()->getMaximumExtent();
     bool connected = false;
     for (int i = 0; i < 400 && !connected; ++i) {
-      connected = r.iterate(f.baseAt(), 0.0, range, rule.fromLast, rule.approximateNN);
+      connected = r.iterate(f.baseAt(), 0.0, range, approximateNN);
     }
     ASSERT_TRUE(connected) << name;
     std::vector<const ob::State*> states;

@@ -4,145 +4,23 @@
 #include <cmath>
 #include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
-#include <ompl/base/goals/GoalState.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/PlannerData.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/prm/PRM.h>
 #include <ompl/util/Console.h>
 
 #include "qmp/error.h"
 #include "qmp/planners/qmp.h"
+#include "qmp_test_util.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 using qmp::planners::QMP;
-
-namespace {
-
-double coord(const ob::State* s, unsigned i) {
-  return s->as<ob::RealVectorStateSpace::StateType>()->values[i];
-}
-
-/// The hypercube corridor of OMPL's multilevel demos on the first n coords.
-bool hypercubeValid(const ob::State* s, unsigned n, double w = 0.1) {
-  int k = -1;
-  for (unsigned i = 0; i < n; ++i)
-    if (coord(s, i) > w) k = int(i);
-  for (int i = 0; i < k; ++i)
-    if (coord(s, unsigned(i)) < 1.0 - w) return false;
-  return true;
-}
-
-ob::SpaceInformationPtr realLevel(unsigned n, std::function<bool(const ob::State*)> valid,
-                                  double lo = 0.0, double hi = 1.0, double resolution = 0.005) {
-  auto space = std::make_shared<ob::RealVectorStateSpace>(n);
-  space->setBounds(lo, hi);
-  auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker(
-      [si = si.get(), valid](const ob::State* s) { return si->satisfiesBounds(s) && valid(s); });
-  si->setStateValidityCheckingResolution(resolution);
-  si->setup();
-  return si;
-}
-
-std::vector<ob::SpaceInformationPtr> hypercube(unsigned N) {
-  std::vector<ob::SpaceInformationPtr> levels;
-  for (unsigned n = 2; n <= N; ++n) {
-    levels.push_back(realLevel(n, [n](const ob::State* s) { return hypercubeValid(s, n); }));
-  }
-  return levels;
-}
-
-/// A 2-D maze: three walls of thickness 0.02 with alternating gaps.
-bool mazeValid(const ob::State* s) {
-  const double x = coord(s, 0), y = coord(s, 1);
-  for (int i = 1; i <= 3; ++i) {
-    const double wx = 0.25 * i;
-    const bool gapLow = (i % 2) == 1;
-    if (std::abs(x - wx) < 0.01) {
-      if (gapLow ? y > 0.1 : y < 0.9) return false;
-    }
-  }
-  return true;
-}
-
-ob::ProblemDefinitionPtr problem(const ob::SpaceInformationPtr& si, std::vector<double> start,
-                                 std::vector<double> goal) {
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  ob::ScopedState<> s(si->getStateSpace()), g(si->getStateSpace());
-  s = start;
-  g = goal;
-  pdef->setStartAndGoalStates(s, g);
-  return pdef;
-}
-
-/// Every state valid and every segment valid under the full robot's motion
-/// validator at a 1 mm re-check.
-void expectValidPath(const og::PathGeometric& path, const ob::SpaceInformationPtr& si,
-                     const std::function<bool(const ob::State*)>& valid) {
-  ASSERT_GE(path.getStateCount(), 2u);
-  auto s = si->allocState();
-  for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i) {
-    const double d = si->distance(path.getState(i), path.getState(i + 1));
-    const int steps = std::max(1, int(std::ceil(d / 0.001)));
-    for (int j = 0; j <= steps; ++j) {
-      si->getStateSpace()->interpolate(path.getState(i), path.getState(i + 1), double(j) / steps,
-                                       s);
-      ASSERT_TRUE(valid(s)) << "segment " << i << " step " << j;
-    }
-  }
-  si->freeState(s);
-}
-
-/// The first segment that fails a 1 mm re-check, or -1.
-int firstInvalidSegment(const og::PathGeometric& path, const ob::SpaceInformationPtr& si,
-                        const std::function<bool(const ob::State*)>& valid) {
-  ob::ScopedState<> s(si->getStateSpace());
-  for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i) {
-    const double d = si->distance(path.getState(i), path.getState(i + 1));
-    const int steps = std::max(1, int(std::ceil(d / 0.001)));
-    for (int j = 0; j <= steps; ++j) {
-      si->getStateSpace()->interpolate(path.getState(i), path.getState(i + 1), double(j) / steps,
-                                       s.get());
-      if (!valid(s.get())) return int(i);
-    }
-  }
-  return -1;
-}
-
-/// Discrete motion checks can clip an obstacle's corner by less than
-/// their step; the certifier makes QMP return only paths that pass the
-/// 1 mm re-check, as problem/ does with its certifier.
-void certifyWith(QMP& planner, const ob::SpaceInformationPtr& si,
-                 std::function<bool(const ob::State*)> valid) {
-  planner.setPathCertifier(
-      [si, valid](const og::PathGeometric& path) { return firstInvalidSegment(path, si, valid); });
-}
-
-std::vector<double> ones(unsigned n, double v) { return std::vector<double>(n, v); }
-
-/// Certifies at 1 mm, solves the n-D hypercube from all 0 to all 1 within
-/// `seconds` and checks the path; `what` names the case in a failure.
-void expectSolvesHypercube(QMP& planner, const std::vector<ob::SpaceInformationPtr>& levels,
-                           unsigned n, double seconds, const std::string& what) {
-  const auto valid = [n](const ob::State* s) { return hypercubeValid(s, n); };
-  certifyWith(planner, levels.back(), valid);
-  planner.setProblemDefinition(problem(levels.back(), ones(n, 0.0), ones(n, 1.0)));
-  planner.setup();
-  ASSERT_EQ(planner.solve(seconds), ob::PlannerStatus::EXACT_SOLUTION)
-      << what << ": " << planner.failureReason();
-  auto path = planner.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
-  expectValidPath(*path, levels.back(), valid);
-}
-
-class QuietOmpl : public ::testing::Test {
- protected:
-  void SetUp() override { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); }
-};
-
-}  // namespace
+using namespace qmp_test;  // NOLINT: the test problems
 
 using QMPTest = QuietOmpl;
 
@@ -152,7 +30,7 @@ TEST_F(QMPTest, SolvesHypercube10InFiveOfFiveSeedsWithValidPaths) {
     QMP planner(levels);
     planner.setSeed(seed);
     ASSERT_NO_FATAL_FAILURE(
-        expectSolvesHypercube(planner, levels, 10, 30.0, "seed " + std::to_string(seed)));
+        expectSolvesHypercube(planner, levels, 10, kBudget10, "seed " + std::to_string(seed)));
   }
 }
 
@@ -161,12 +39,12 @@ TEST_F(QMPTest, SolvesHypercube6WithoutPathLiftingWithTheGraphOrPlainMetricAndCo
     auto levels = hypercube(6);
     QMP planner(levels);
     planner.setSeed(11);
-    planner.settings().liftPath = false;
+    ASSERT_TRUE(planner.params().setParam("lift_path", "0"));
     planner.params().setParam("connect", "graph");  // the paper's connect
     if (variant >= 1) planner.params().setParam("metric", "plain");
     if (variant >= 2) planner.params().setParam("connect", "straight");
     ASSERT_NO_FATAL_FAILURE(
-        expectSolvesHypercube(planner, levels, 6, 60.0, "variant " + std::to_string(variant)));
+        expectSolvesHypercube(planner, levels, 6, kBudget6, "variant " + std::to_string(variant)));
   }
 }
 
@@ -177,31 +55,15 @@ TEST_F(QMPTest, TheRestrictionSearchAloneLiftsANonSpuriousLowerPath) {
   auto levels = hypercube(6);
   QMP planner(levels);
   planner.setSeed(5);
-  planner.settings().liftPath = false;
+  ASSERT_TRUE(planner.params().setParam("lift_path", "0"));
   ASSERT_TRUE(planner.params().setParam("restriction_share", "1"));
-  ASSERT_TRUE(planner.params().setParam("restriction_decay", "1e12"));  // no decay
-  ASSERT_NO_FATAL_FAILURE(expectSolvesHypercube(planner, levels, 6, 60.0, "restriction alone"));
+  ASSERT_TRUE(planner.params().setParam("restriction_decay", "inf"));  // no decay
+  ASSERT_NO_FATAL_FAILURE(expectSolvesHypercube(planner, levels, 6, kBudget6, "restriction alone"));
   const auto stats = planner.levelStats();
   EXPECT_EQ(stats.front().restrictionIterations, 0u);  // level 1 has no lower path
   for (std::size_t k = 1; k < stats.size(); ++k) {
     EXPECT_GE(stats[k].restrictionConnected, 1u) << "level " << k + 1;
     EXPECT_EQ(stats[k].samples, 0u) << "level " << k + 1;
-  }
-}
-
-TEST_F(QMPTest, SolvesHypercube8WithTheRestrictionsTreesKeptOrDroppedAndEitherConnection) {
-  // Session 4's restriction (trees dropped for each new lower path, the
-  // greedy connection from the nearest node at every step) and the
-  // defaults: both solve, with valid paths, and the parameters read back.
-  for (const std::string value : {"0", "1"}) {
-    auto levels = hypercube(8);
-    QMP planner(levels);
-    planner.setSeed(4);
-    ASSERT_TRUE(planner.params().setParam("restriction_keep_trees", value));
-    ASSERT_TRUE(planner.params().setParam("restriction_connect_from_last", value));
-    EXPECT_EQ(planner.params().getParam("restriction_keep_trees")->getValue(), value);
-    EXPECT_EQ(planner.params().getParam("restriction_connect_from_last")->getValue(), value);
-    ASSERT_NO_FATAL_FAILURE(expectSolvesHypercube(planner, levels, 8, 60.0, "value " + value));
   }
 }
 
@@ -214,9 +76,9 @@ TEST_F(QMPTest, SolvesHypercube8WithExactOrApproximateNearestNodesInAFullTube) {
     QMP planner(levels);
     planner.setSeed(5);
     ASSERT_TRUE(planner.params().setParam("restriction_approximate_nn", value));
-    ASSERT_TRUE(planner.params().setParam("restriction_tube", "100"));
+    ASSERT_TRUE(planner.params().setParam("restriction_tube", "10000"));  // 100 at epsilon 0.01
     EXPECT_EQ(planner.params().getParam("restriction_approximate_nn")->getValue(), value);
-    ASSERT_NO_FATAL_FAILURE(expectSolvesHypercube(planner, levels, 8, 60.0, "value " + value));
+    ASSERT_NO_FATAL_FAILURE(expectSolvesHypercube(planner, levels, 8, kBudget8, "value " + value));
   }
 }
 
@@ -263,7 +125,7 @@ qmp::planners::LevelStats wallLevel2(
       realLevel(2, [](const ob::State* s) { return std::abs(coord(s, 1) - 0.5) > 0.02; })};
   QMP planner(levels);
   planner.setSeed(3);
-  planner.settings().liftPath = false;
+  EXPECT_TRUE(planner.params().setParam("lift_path", "0"));
   for (const auto& [key, value] : params) EXPECT_TRUE(planner.params().setParam(key, value)) << key;
   planner.setProblemDefinition(problem(levels.back(), {0.1, 0.1}, {0.9, 0.9}));
   planner.setup();
@@ -279,45 +141,18 @@ double restrictionWorkShare(const qmp::planners::LevelStats& level) {
 
 }  // namespace
 
-TEST_F(QMPTest, TheRestrictionShareIsAShareOfCheckWorkOrOfTurns) {
-  // By work (the default) the restriction does half of the level's check
-  // work; by turns it takes half of the level's growth calls.
-  for (const std::string of : {"work", "turns"}) {
-    const qmp::planners::LevelStats level2 = wallLevel2({{"restriction_share", "0.5"},
-                                                         {"restriction_decay", "1e12"},
-                                                         {"restriction_share_of", of}});
-    ASSERT_GT(level2.samples, 0u);
-    ASSERT_GT(level2.restrictionIterations, 0u);
-    const double workShare = restrictionWorkShare(level2);
-    const double turnShare = static_cast<double>(level2.restrictionIterations) /
-                             static_cast<double>(level2.restrictionIterations + level2.samples);
-    if (of == "work") {
-      EXPECT_NEAR(workShare, 0.5, 0.02) << "turn share " << turnShare;
-    } else {
-      EXPECT_NEAR(turnShare, 0.5, 0.05) << "work share " << workShare;
-    }
-  }
-  QMP planner(hypercube(3));
-  EXPECT_THROW(planner.params().setParam("restriction_share_of", "time"), qmp::InputError);
-}
-
-TEST_F(QMPTest, TheShareDecaysOnlyOnceTheTubeIsFullWithDecayAfterWidening) {
-  // With a decay after one iteration the restriction's share of the work
-  // falls far below 0.5; counted from the full tube (which takes 5
-  // doublings of 100000 iterations here, more than the run has), it stays.
-  double workShare[2] = {0.0, 0.0};
-  for (int afterWidening = 0; afterWidening < 2; ++afterWidening) {
-    const qmp::planners::LevelStats level2 =
-        wallLevel2({{"restriction_share", "0.5"},
-                    {"restriction_decay", "1"},
-                    {"restriction_widen", "100000"},
-                    {"restriction_decay_after_widening", afterWidening ? "1" : "0"}});
-    ASSERT_GT(level2.restrictionIterations, 0u);
-    ASSERT_LT(level2.restrictionIterations, 500000u);
-    workShare[afterWidening] = restrictionWorkShare(level2);
-  }
-  EXPECT_LT(workShare[0], 0.1);
-  EXPECT_NEAR(workShare[1], 0.5, 0.02);
+TEST_F(QMPTest, TheRestrictionShareIsAShareOfCheckWork) {
+  // The restriction does half of the level's check work with a share of
+  // 0.5 and no decay; with a decay after one iteration, far less.
+  const qmp::planners::LevelStats level2 =
+      wallLevel2({{"restriction_share", "0.5"}, {"restriction_decay", "inf"}});
+  ASSERT_GT(level2.samples, 0u);
+  ASSERT_GT(level2.restrictionIterations, 0u);
+  EXPECT_NEAR(restrictionWorkShare(level2), 0.5, 0.02);
+  const qmp::planners::LevelStats decayed =
+      wallLevel2({{"restriction_share", "0.5"}, {"restriction_decay", "1"}});
+  ASSERT_GT(decayed.restrictionIterations, 0u);
+  EXPECT_LT(restrictionWorkShare(decayed), 0.1);
 }
 
 TEST_F(QMPTest, RestrictionShareZeroIsThePapersSamplingOnly) {
@@ -325,10 +160,11 @@ TEST_F(QMPTest, RestrictionShareZeroIsThePapersSamplingOnly) {
   QMP planner(levels);
   planner.setSeed(2);
   ASSERT_TRUE(planner.params().setParam("restriction_share", "0"));
-  planner.settings().liftPath = false;
+  ASSERT_TRUE(planner.params().setParam("lift_path", "0"));
   planner.setProblemDefinition(problem(levels.back(), ones(5, 0.0), ones(5, 1.0)));
   planner.setup();
-  ASSERT_EQ(planner.solve(60.0), ob::PlannerStatus::EXACT_SOLUTION) << planner.failureReason();
+  ASSERT_EQ(solveWithin(planner, kBudget6), ob::PlannerStatus::EXACT_SOLUTION)
+      << planner.failureReason();
   for (const auto& level : planner.levelStats()) EXPECT_EQ(level.restrictionIterations, 0u);
 }
 
@@ -337,15 +173,15 @@ TEST_F(QMPTest, OneLevelIsPrmAndSolvesWhatOmplsPrmSolves) {
   og::PRM prm(si);
   prm.setProblemDefinition(problem(si, {0.05, 0.5}, {0.95, 0.5}));
   prm.setup();
-  ASSERT_EQ(prm.solve(ob::timedPlannerTerminationCondition(20.0)),
-            ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(solveWithin(prm, kBudgetMaze), ob::PlannerStatus::EXACT_SOLUTION);
 
   QMP qmp({si});
   qmp.setSeed(5);
   certifyWith(qmp, si, mazeValid);
   qmp.setProblemDefinition(problem(si, {0.05, 0.5}, {0.95, 0.5}));
   qmp.setup();
-  ASSERT_EQ(qmp.solve(20.0), ob::PlannerStatus::EXACT_SOLUTION) << qmp.failureReason();
+  ASSERT_EQ(solveWithin(qmp, kBudgetMaze), ob::PlannerStatus::EXACT_SOLUTION)
+      << qmp.failureReason();
   auto path = qmp.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
   expectValidPath(*path, si, mazeValid);
 }
@@ -358,7 +194,7 @@ TEST_F(QMPTest, TheSameSeedGivesTheSamePath) {
     planner.setSeed(42);
     planner.setProblemDefinition(problem(levels.back(), ones(5, 0.0), ones(5, 1.0)));
     planner.setup();
-    ASSERT_EQ(planner.solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_EQ(solveWithin(planner, kBudget6), ob::PlannerStatus::EXACT_SOLUTION);
     auto path = planner.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
     for (std::size_t i = 0; i < path->getStateCount(); ++i) {
       std::vector<double> v;
@@ -375,7 +211,7 @@ TEST_F(QMPTest, AnUnsolvableProblemTimesOut) {
   QMP planner({si});
   planner.setProblemDefinition(problem(si, {0.1, 0.5}, {0.9, 0.5}));
   planner.setup();
-  EXPECT_EQ(planner.solve(0.2), ob::PlannerStatus::TIMEOUT);
+  EXPECT_EQ(solveWithin(planner, 2000), ob::PlannerStatus::TIMEOUT);
   EXPECT_NE(planner.failureReason().find("timeout"), std::string::npos);
 }
 
@@ -385,14 +221,14 @@ TEST_F(QMPTest, AnInvalidStartOrGoalIsReportedAsSuch) {
     QMP planner(levels);
     planner.setProblemDefinition(problem(levels.back(), ones(4, 0.5), ones(4, 1.0)));
     planner.setup();
-    EXPECT_EQ(planner.solve(1.0), ob::PlannerStatus::INVALID_START);
+    EXPECT_EQ(solveWithin(planner, 100), ob::PlannerStatus::INVALID_START);
     EXPECT_NE(planner.failureReason().find("start"), std::string::npos);
   }
   {
     QMP planner(levels);
     planner.setProblemDefinition(problem(levels.back(), ones(4, 0.0), ones(4, 0.5)));
     planner.setup();
-    EXPECT_EQ(planner.solve(1.0), ob::PlannerStatus::INVALID_GOAL);
+    EXPECT_EQ(solveWithin(planner, 100), ob::PlannerStatus::INVALID_GOAL);
   }
 }
 
@@ -400,10 +236,10 @@ TEST_F(QMPTest, EveryRoadmapEdgeOfTheFullRobotIsValidAndVerticesAreTaggedByLevel
   auto levels = hypercube(4);
   QMP planner(levels);
   planner.setSeed(3);
-  planner.settings().liftPath = false;  // make the roadmaps grow by sampling
+  ASSERT_TRUE(planner.params().setParam("lift_path", "0"));  // make the roadmaps grow by sampling
   planner.setProblemDefinition(problem(levels.back(), ones(4, 0.0), ones(4, 1.0)));
   planner.setup();
-  ASSERT_EQ(planner.solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
+  ASSERT_EQ(solveWithin(planner, kBudget6), ob::PlannerStatus::EXACT_SOLUTION);
   ob::PlannerData data(levels.back());
   planner.getPlannerData(data);
   std::set<int> tags;
@@ -442,14 +278,4 @@ TEST(QMP, LevelsThatAreNotQuotientsAreRejectedNamingBothSpaces) {
     EXPECT_NE(msg.find("R3"), std::string::npos) << msg;
     EXPECT_NE(msg.find("R2"), std::string::npos) << msg;
   }
-}
-
-TEST(QMP, UnknownParameterValuesAreErrors) {
-  auto levels = hypercube(3);
-  QMP planner(levels);
-  EXPECT_THROW(planner.params().setParam("metric", "geodesic"), qmp::InputError);
-  EXPECT_TRUE(planner.params().setParam("nearest_neighbors", "7"));
-  EXPECT_EQ(planner.settings().nearestNeighbors, 7u);
-  EXPECT_TRUE(planner.params().setParam("lift_path", "0"));
-  EXPECT_FALSE(planner.settings().liftPath);
 }
