@@ -89,23 +89,44 @@ void checkUsable(const TriangleMesh& mesh, const std::string& path) {
   }
 }
 
-}  // namespace
-
-TriangleMesh loadMesh(const std::string& path, const Eigen::Vector3d& scale) {
+const aiScene* readScene(Assimp::Importer& importer, const std::string& path, unsigned flags) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw InputError("mesh '" + path + "': no such file");
   }
+  const aiScene* scene = importer.ReadFile(path, flags);
+  if (scene == nullptr || scene->mRootNode == nullptr) {
+    throw InputError("mesh '" + path + "': cannot be read: " + oneLine(importer.GetErrorString()));
+  }
+  return scene;
+}
+
+}  // namespace
+
+Eigen::Vector3d omplAppRobotCenter(const std::string& path) {
   Assimp::Importer importer;
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+  const aiScene* scene =
+      readScene(importer, path,
+                aiProcess_GenNormals | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                    aiProcess_SortByPType | aiProcess_OptimizeGraph);
+  TriangleMesh mesh;
+  collect(*scene, *scene->mRootNode, Eigen::Matrix4d::Identity(), mesh);
+  if (mesh.vertices.empty()) throw InputError("mesh '" + path + "': the file contains no vertices");
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& v : mesh.vertices) sum += v;
+  return sum / static_cast<double>(mesh.vertices.size());
+}
+
+TriangleMesh loadMesh(const std::string& path, const Eigen::Vector3d& scale,
+                      const MeshLoadOptions& options) {
+  Assimp::Importer importer;
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION,
+                           options.upAxis == MeshLoadOptions::UpAxis::Ignore);
   // No aiProcess_SortByPType: collect() drops points and lines itself, and
   // that step fails a file with no triangles ("No meshes remaining") before
   // checkUsable can say so.
   const aiScene* scene =
-      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
-  if (scene == nullptr || scene->mRootNode == nullptr) {
-    throw InputError("mesh '" + path + "': cannot be read: " + oneLine(importer.GetErrorString()));
-  }
+      readScene(importer, path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
   TriangleMesh mesh;
   collect(*scene, *scene->mRootNode, Eigen::Matrix4d::Identity(), mesh);
   for (Eigen::Vector3d& v : mesh.vertices) v = v.cwiseProduct(scale);
@@ -123,7 +144,7 @@ std::shared_ptr<const TriangleMesh> MeshCache::load(const std::string& path,
   }
   // Loading happens outside the lock so that one slow file does not block
   // other threads; if two threads race on one key, the first insert wins.
-  auto mesh = std::make_shared<const TriangleMesh>(loadMesh(path, scale));
+  auto mesh = std::make_shared<const TriangleMesh>(loadMesh(path, scale, options_));
   std::lock_guard<std::mutex> lock(mutex_);
   return meshes_.emplace(key, std::move(mesh)).first->second;
 }

@@ -11,6 +11,7 @@
 #include "qmp/spaces/owned_state.h"
 #include "qmp/spaces/quotient_space.h"
 #include "qmp/spaces/sampling.h"
+#include "auto_levels_solid.h"
 #include "shape_depth.h"
 
 namespace qmp::problem::detail {
@@ -76,7 +77,8 @@ std::vector<std::vector<int>> arms(const robot::Model& model) {
 
 }  // namespace
 
-double inscribedRadius(const robot::Model& model, const collision::RobotGeometry& geometry) {
+double inscribedRadius(const robot::Model& model, const collision::RobotGeometry& geometry,
+                       const Eigen::Vector3d& point) {
   const std::vector<int> body = collision::rigidBodies(model);
   robot::Data data(model);
   std::vector<double> q(std::max<std::size_t>(1, model.dofCount()), 0.0);
@@ -85,10 +87,133 @@ double inscribedRadius(const robot::Model& model, const collision::RobotGeometry
   for (const auto& s : geometry.shapes()) {
     if (body[s.link] != body[0]) continue;
     const Eigen::Isometry3d pose = data.linkPose[s.link] * s.origin;
-    best = std::max(best, depthInShape(s.shape, pose.inverse() * Eigen::Vector3d::Zero()));
+    best = std::max(best, depthInShape(s.shape, pose.inverse() * point));
   }
   return best;
 }
+
+/// The largest extent of the root body's shapes' boxes, in the body frame.
+double bodySize(const robot::Model& model, const collision::RobotGeometry& geometry) {
+  const std::vector<int> body = collision::rigidBodies(model);
+  robot::Data data(model);
+  std::vector<double> q(std::max<std::size_t>(1, model.dofCount()), 0.0);
+  robot::forwardKinematics(model, data, Eigen::Isometry3d::Identity(), q.data());
+  Eigen::Vector3d lower = Eigen::Vector3d::Constant(1e300), upper = -lower;
+  for (const auto& s : geometry.shapes()) {
+    if (body[s.link] != body[0]) continue;
+    const Eigen::Isometry3d pose = data.linkPose[s.link] * s.origin;
+    const Eigen::Vector3d h = s.shape.localHalfExtent;
+    for (int c = 0; c < 8; ++c) {
+      const Eigen::Vector3d corner((c & 1) ? h.x() : -h.x(), (c & 2) ? h.y() : -h.y(),
+                                   (c & 4) ? h.z() : -h.z());
+      const Eigen::Vector3d p = pose * (s.shape.localCenter + corner);
+      lower = lower.cwiseMin(p);
+      upper = upper.cwiseMax(p);
+    }
+  }
+  return upper.x() >= lower.x() ? (upper - lower).maxCoeff() : 0.0;
+}
+
+BodySphere largestBodySphere(const robot::Model& model, const collision::RobotGeometry& geometry,
+                             bool planar) {
+  using Kind = robot::Geometry::Kind;
+  const std::vector<int> body = collision::rigidBodies(model);
+  robot::Data data(model);
+  std::vector<double> q(std::max<std::size_t>(1, model.dofCount()), 0.0);
+  robot::forwardKinematics(model, data, Eigen::Isometry3d::Identity(), q.data());
+  BodySphere out;
+  std::ostringstream notes;
+  int shapes = 0;
+  for (const auto& s : geometry.shapes()) {
+    if (body[s.link] != body[0]) continue;
+    ++shapes;
+    const Eigen::Isometry3d pose = data.linkPose[s.link] * s.origin;
+    // Each shape's own best centre, in its frame.
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    double radius = 0.0;
+    if (s.shape.kind == Kind::Mesh && s.shape.mesh) {
+      const SolidMesh solid = makeSolid(*s.shape.mesh);
+      // In the plane the centre must be at z = 0 of the body: searched in
+      // the shape's frame only when that frame keeps z (no tilt).
+      const bool planarSearch =
+          planar && (pose.linear().col(2) - Eigen::Vector3d::UnitZ()).norm() < 1e-9;
+      if (planar && !planarSearch) continue;
+      InscribedSphere found;
+      if (planarSearch) {
+        // The body's plane z = 0 is z = -tz in the shape's frame: shift it to 0.
+        const double tz = pose.translation().z();
+        SolidMesh shifted = solid;
+        for (auto& v : shifted.vertices) v.z() += tz;
+        shifted.lower.z() += tz;
+        shifted.upper.z() += tz;
+        found = largestInscribedSphere(shifted, true);
+        found.centre.z() -= tz;
+      } else {
+        found = largestInscribedSphere(solid, false);
+      }
+      notes << (shapes > 1 ? "; " : "") << found.note;
+      if (!found.found) continue;
+      centre = found.centre;
+      radius = found.radius;
+      out.candidates += found.candidates;
+    } else {
+      centre.setZero();  // boxes, spheres and cylinders are deepest at their centre
+      radius = depthInShape(s.shape, centre);
+      if (planar && std::abs(pose.translation().z()) > 1e-12) continue;
+      out.candidates += 1;
+    }
+    const Eigen::Vector3d inBody = pose * centre;
+    if (radius > out.radius) {
+      out.radius = radius;
+      out.centre = planar ? Eigen::Vector3d(inBody.x(), inBody.y(), 0.0) : inBody;
+    }
+  }
+  out.note = notes.str();
+  return out;
+}
+
+namespace {
+
+/// The sphere (disk) level of a floating (planar) base: the largest sphere
+/// found inside the root link's body; its centre at the base origin if a
+/// sphere there is nearly as large (the plain quotient map, no body point).
+LevelSpec bodySphereLevel(const robot::Model& model, const collision::RobotGeometry& geometry,
+                          bool planar, std::vector<std::string>& notices) {
+  constexpr double kPreferOrigin = 0.95;
+  LevelSpec s;
+  s.kind = LevelSpec::Kind::Sphere;
+  s.disk = planar;
+  s.name = planar ? "disk" : "sphere";
+  const char* what = planar ? "disk" : "sphere";
+  const double atOrigin = inscribedRadius(model, geometry, Eigen::Vector3d::Zero());
+  const BodySphere best = largestBodySphere(model, geometry, planar);
+  std::ostringstream msg;
+  msg << "levels: auto: " << what << " candidates: ";
+  if (!best.note.empty()) msg << best.note << "; ";
+  if (best.radius <= 0.0 && atOrigin <= 0.0) {
+    msg << "no " << what << " fits inside the body: no " << (planar ? "R2" : "R3") << " level";
+    notices.push_back(msg.str());
+    return s;
+  }
+  msg << "at the base origin r = " << atOrigin << " m; best r = " << best.radius << " m at ("
+      << best.centre.x() << ", " << best.centre.y() << ", " << best.centre.z() << ")";
+  if (atOrigin >= kPreferOrigin * best.radius) {
+    s.radius = atOrigin;
+    msg << ": kept the origin (within " << (1.0 - kPreferOrigin) * 100 << "% of the best)";
+  } else {
+    s.radius = best.radius;
+    s.offset = best.centre;
+    msg << ": kept the best (its quotient map projects that body point)";
+  }
+  const double size = bodySize(model, geometry);
+  if (size > 0.0 && *s.radius < 0.05 * size) {
+    msg << "; small against the body (r / size " << *s.radius / size << ")";
+  }
+  notices.push_back(msg.str());
+  return s;
+}
+
+}  // namespace
 
 std::vector<LevelSpec> automaticLevels(const robot::Model& model,
                                        const collision::RobotGeometry& geometry,
@@ -100,16 +225,10 @@ std::vector<LevelSpec> automaticLevels(const robot::Model& model,
   note << "levels: auto: ";
   if (model.base != robot::BaseType::Fixed) {
     const bool planar = model.base == robot::BaseType::Planar;
-    if (inscribedRadius(model, geometry) > 0.0) {
-      LevelSpec s;
-      s.kind = LevelSpec::Kind::Sphere;
-      s.disk = planar;
-      s.name = planar ? "disk" : "sphere";
-      levels.push_back(s);
-      note << (planar ? "R2 (disk inscribed at the base origin)"
-                      : "R3 (sphere inscribed at the base origin)");
-    } else {
-      notices.push_back("levels: auto: no sphere fits at the base origin; no R3/R2 level");
+    const LevelSpec sphere = bodySphereLevel(model, geometry, planar, notices);
+    if (sphere.radius) {
+      levels.push_back(sphere);
+      note << (planar ? "R2 (disk" : "R3 (sphere") << " inscribed in the body)";
     }
     if (model.dofCount() > 0) {
       levels.push_back(subset({}, "base link"));

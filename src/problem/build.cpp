@@ -32,7 +32,39 @@ namespace {
 /// resolution, so that a mesh with a zero-thickness sliver cannot make the
 /// motion checks take forever.
 constexpr double kMinResolution = 0.002;
+/// The certificate's step in a world in metres (docs/problem-format.md).
 constexpr double kCertificateResolution = 0.002;
+/// A world whose bounding box has a side longer than this many units is
+/// taken as not being in metres (OMPL.app's worlds are in hundreds of units).
+constexpr double kMetreWorldSide = 100.0;
+/// The certificate's step is never below this fraction of its cap, so that
+/// a sliver of a mesh cannot make certification take forever.
+constexpr double kCertificateFloorFraction = 0.1;
+
+/// The certificate's step (metres of the largest robot-point displacement,
+/// or of the world's unit): at most the thinnest part of the robot and of
+/// the world, and at most a cap of 2 mm in a world in metres; in a larger
+/// world (see kMetreWorldSide), the cap is the same fraction of the robot's
+/// size (2 mm per metre of its diameter about the base origin). Never below
+/// a tenth of the cap.
+double certificationStep(const collision::World& world, const LevelRobot& robot,
+                         std::vector<std::string>& notices) {
+  double cap = kCertificateResolution;
+  const bool metres =
+      world.empty() || (world.bounds().upper - world.bounds().lower).maxCoeff() <= kMetreWorldSide;
+  const double robotSize = 2.0 * robot.reach.baseRadius;
+  if (!metres && robotSize > 0.0) cap = kCertificateResolution * robotSize;
+  const double thinnest = std::min(robot.thinnest, world.thinnestPart());
+  const double step = std::max(kCertificateFloorFraction * cap, std::min(cap, thinnest));
+  if (!metres) {
+    std::ostringstream note;
+    note << "the world is larger than " << kMetreWorldSide
+         << " units, so not taken as metres: certified at " << step << " units (" << step / robotSize
+         << " of the robot's size)";
+    notices.push_back(note.str());
+  }
+  return step;
+}
 
 std::string fileOf(const ProblemSpec& spec) {
   return std::filesystem::path(spec.sourcePath).filename().string();
@@ -67,8 +99,10 @@ robot::PackagePath packagePath(const ProblemSpec& spec, const BuildOptions& opti
   return p;
 }
 
-/// The robot of an OMPL.app .cfg: one rigid link with the robot mesh.
-robot::Model rigidMeshModel(const ProblemSpec& spec) {
+/// The robot of an OMPL.app .cfg: one rigid link with the robot mesh,
+/// moved as OMPL.app moves it (RigidBodyGeometry's robot shift): the mean
+/// of its vertices at the body origin (in the plane: x and y only).
+robot::Model rigidMeshModel(const ProblemSpec& spec, std::vector<std::string>& notices) {
   robot::Model m;
   m.name = std::filesystem::path(spec.robotMesh).stem().string();
   m.sourcePath = spec.robotMesh;
@@ -78,6 +112,15 @@ robot::Model rigidMeshModel(const ProblemSpec& spec) {
   robot::Geometry g;
   g.kind = robot::Geometry::Kind::Mesh;
   g.meshPath = spec.robotMesh;
+  Eigen::Vector3d centre = collision::omplAppRobotCenter(spec.robotMesh);
+  if (spec.is2d) centre.z() = 0.0;
+  g.origin.translation() = -centre;
+  if (centre.norm() > 0.0) {
+    std::ostringstream note;
+    note << "robot mesh centred as OMPL.app centres it: its vertex mean (" << centre.x() << ", "
+         << centre.y() << ", " << centre.z() << ") is the body origin";
+    notices.push_back(note.str());
+  }
   link.collision.push_back(g);
   link.visual.push_back(g);
   m.links.push_back(link);
@@ -270,11 +313,15 @@ Problem buildProblem(const ProblemSpec& spec, const BuildOptions& options) {
   const std::string robotFile = spec.fromCfg ? spec.robotMesh : spec.robot.urdf;
   auto model = inField(spec, robotField, robotFile, [&] {
     return std::make_shared<const robot::Model>(
-        spec.fromCfg ? rigidMeshModel(spec)
+        spec.fromCfg ? rigidMeshModel(spec, problem.notices)
                      : robot::loadUrdf(spec.robot.urdf, packages, spec.robot.base));
   });
   for (const auto& w : model->warnings) problem.notices.push_back(w);
-  auto meshes = std::make_shared<collision::MeshCache>();
+  // .cfg meshes are read as OMPL.app reads them (COLLADA's up axis
+  // honoured); meshes named by a URDF keep the ROS convention (mesh.h).
+  collision::MeshLoadOptions meshOptions;
+  if (spec.fromCfg) meshOptions.upAxis = collision::MeshLoadOptions::UpAxis::Honour;
+  auto meshes = std::make_shared<collision::MeshCache>(meshOptions);
   collision::ShapeFactory factory(meshes);
   auto geometry = inField(spec, robotField, robotFile, [&] {
     return std::make_shared<const collision::RobotGeometry>(*model, factory);
@@ -368,24 +415,28 @@ Problem buildProblem(const ProblemSpec& spec, const BuildOptions& options) {
              "the sphere must be centred at the base origin, on the root link '" + root +
                  "' (the quotient map keeps only the base position)");
       }
-      const double inscribed = detail::inscribedRadius(*model, *geometry);
+      // The sphere is centred at a point of the root link (its offset); the
+      // level's state is that point's position (spaces::BodyPointSpace).
+      const double inscribed = detail::inscribedRadius(*model, *geometry, level.offset);
       double radius = level.radius.value_or(inscribed);
       if (radius <= 0.0) {
         fail(spec, field,
-             "the root link's geometry does not contain its origin, so no sphere "
+             "the root link's geometry does not contain the sphere's centre, so no sphere "
              "fits; give sphere.radius");
       }
-      if (level.offset.norm() > 0.0) {
-        fail(spec, field + ".offset",
-             "the sphere must be centred at the base origin, which is what the quotient map "
-             "keeps (SE3 -> R3 drops the rotation)");
-      }
+      r.layout.bodyPoint = level.offset;
       const double d = level.delta.value_or(delta);
       r.sphereRadius = radius * d;
       r.thinnest = 2.0 * r.sphereRadius;
       std::ostringstream desc;
-      desc << "sphere r=" << r.sphereRadius << " m (" << radius << " m x delta " << d
-           << ") at the origin of link '" << model->links[0].name << "'";
+      desc << "sphere r=" << r.sphereRadius << " m (" << radius << " m x delta " << d << ") at ";
+      if (level.offset.isZero(0.0)) {
+        desc << "the origin";
+      } else {
+        desc << "(" << level.offset.x() << ", " << level.offset.y() << ", " << level.offset.z()
+             << ")";
+      }
+      desc << " of link '" << model->links[0].name << "'";
       r.description = desc.str();
       continue;
     }
@@ -425,6 +476,21 @@ Problem buildProblem(const ProblemSpec& spec, const BuildOptions& options) {
 
   Eigen::Vector3d lower, upper;
   baseBounds(spec, *world, robotRadius, lower, upper);
+  if (!world->empty()) {
+    const int axes = spec.robot.base == robot::BaseType::Planar ? 2 : 3;
+    const auto& wb = world->bounds();
+    bool overlap = true;
+    for (int i = 0; i < axes; ++i) {
+      overlap = overlap && wb.lower[i] <= upper[i] && wb.upper[i] >= lower[i];
+    }
+    if (!overlap) {
+      std::ostringstream note;
+      note << "the world's box [" << wb.lower.transpose() << "] - [" << wb.upper.transpose()
+           << "] does not overlap the robot's bounds [" << lower.transpose() << "] - ["
+           << upper.transpose() << "]: check the world's units and up axis";
+      problem.notices.push_back(note.str());
+    }
+  }
 
   // Spaces, checkers and motion validators.
   const double worldThinnest = world->thinnestPart();
@@ -539,11 +605,9 @@ Problem buildProblem(const ProblemSpec& spec, const BuildOptions& options) {
 
   problem.epsilon = spec.robot.base == robot::BaseType::Fixed ? 0.1 : 0.01;
 
-  // Certification at 2 mm (metric problems) on a checker of its own.
+  // Certification on a checker of its own, at a step from the geometry.
   auto fine = std::make_shared<ob::SpaceInformation>(fullSi->getStateSpace());
-  const double certRes = spec.fromCfg
-                             ? problem.levels.back().resolution / 10.0
-                             : std::min(kCertificateResolution, problem.levels.back().resolution);
+  const double certRes = certificationStep(*world, robots.back(), problem.notices);
   detail::wireLevel(fine, robots.back(), certRes);
   problem.certify = makeCertifier(fine);
   problem.certificateSi = fine;

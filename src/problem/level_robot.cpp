@@ -7,6 +7,7 @@
 #include <ompl/base/spaces/SE3StateSpace.h>
 
 #include "qmp/collision/geometry.h"
+#include "qmp/spaces/quotient_space.h"
 
 namespace qmp::problem::detail {
 namespace ob = ompl::base;
@@ -95,8 +96,17 @@ ob::StateSpacePtr makeLevelSpace(const LevelLayout& layout, const robot::Model& 
     case LevelLayout::Base::R2:
     case LevelLayout::Base::R3: {
       const unsigned n = layout.base == LevelLayout::Base::R2 ? 2 : 3;
-      auto r = std::make_shared<ob::RealVectorStateSpace>(n);
-      r->setBounds(baseBounds(n, lower, upper));
+      if (layout.bodyPoint.isZero(0.0)) {
+        auto r = std::make_shared<ob::RealVectorStateSpace>(n);
+        r->setBounds(baseBounds(n, lower, upper));
+        return r;
+      }
+      // The body point ranges over the base box grown by its distance.
+      const Eigen::Vector3d& p = layout.bodyPoint;
+      const double reach = n == 2 ? p.head<2>().norm() : p.norm();
+      auto r = std::make_shared<spaces::BodyPointSpace>(n, std::array<double, 3>{p.x(), p.y(), p.z()});
+      r->setBounds(baseBounds(n, lower - Eigen::Vector3d::Constant(reach),
+                              upper + Eigen::Vector3d::Constant(reach)));
       return r;
     }
     case LevelLayout::Base::SE2: {

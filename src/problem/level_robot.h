@@ -27,6 +27,9 @@ struct LevelLayout {
   std::vector<int> dofs;  ///< model dof of each R^m coordinate, in level order
   std::size_t modelDofs{0};
   std::vector<double> rest;  ///< q of the dofs the level leaves out
+  /// R2/R3 (sphere) levels: the body point (root-link frame) whose position
+  /// the state is (spaces::BodyPointSpace when not zero).
+  Eigen::Vector3d bodyPoint{Eigen::Vector3d::Zero()};
 
   bool hasJoints() const { return !dofs.empty(); }
   bool compound() const { return (base == Base::SE2 || base == Base::SE3) && hasJoints(); }

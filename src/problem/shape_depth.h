@@ -10,8 +10,8 @@ namespace qmp::problem::detail {
 
 /// Signed depth of a point (in the shape's frame) in a shape: > 0 inside
 /// (distance to the boundary), < 0 outside (minus the distance to it).
-/// Meshes use a ray-parity inside test and the distance to the triangles,
-/// so they must be closed to count as solid.
+/// Meshes use the generalized winding number of the cleaned mesh
+/// (auto_levels_solid.h) and the distance to its triangles.
 double depthInShape(const collision::Shape& shape, const Eigen::Vector3d& p);
 
 }  // namespace qmp::problem::detail

@@ -27,9 +27,16 @@ struct Entry {
 /// One [section] of the file, its keys in the order written.
 struct Section {
   int line{0};
-  std::vector<std::string> order;
-  std::map<std::string, Entry> entries;
+  std::vector<std::string> order;       ///< every key line, repeats included
+  std::vector<Entry> orderEntries;      ///< the value of each line of `order`
+  std::map<std::string, Entry> entries;  ///< the last value of each key
 };
+
+/// OMPL.app's benchmark files repeat planner keys ("aps=", "aps.name=...",
+/// then "aps=" again): [planner] and [benchmark] may repeat a key.
+bool repeatsAllowed(const std::string& section) {
+  return section == "planner" || section == "benchmark";
+}
 
 std::string trim(const std::string& s) {
   const auto first = s.find_first_not_of(" \t\r");
@@ -73,6 +80,7 @@ class CfgReader {
     if (!fs::is_regular_file(file_, ec) || !in) fail(0, "cannot open the problem file");
     std::map<std::string, Section> sections;
     Section* current = nullptr;
+    std::string currentName;
     std::string text;
     for (int n = 1; std::getline(in, text); ++n) {
       const std::string line = trim(stripComment(text));
@@ -85,6 +93,7 @@ class CfgReader {
         if (!added) fail(n, "section [" + name + "] appears twice");
         it->second.line = n;
         current = &it->second;
+        currentName = name;
         continue;
       }
       const auto eq = line.find('=');
@@ -93,10 +102,13 @@ class CfgReader {
         fail(n, "key '" + trim(line.substr(0, eq)) + "' before any [section]");
       const std::string key = lower(trim(line.substr(0, eq)));
       if (key.empty()) fail(n, "a line with no key before '='");
-      if (!current->entries.emplace(key, Entry{trim(line.substr(eq + 1)), n}).second) {
+      const Entry entry{trim(line.substr(eq + 1)), n};
+      if (current->entries.count(key) != 0 && !repeatsAllowed(currentName)) {
         fail(n, "key '" + key + "' appears twice in its section");
       }
+      current->entries[key] = entry;
       current->order.push_back(key);
+      current->orderEntries.push_back(entry);
     }
     return sections;
   }
@@ -205,8 +217,14 @@ BenchmarkSpec readBenchmark(const CfgReader& r, const std::map<std::string, Sect
                             std::vector<std::string>& notices) {
   BenchmarkSpec b;
   if (auto it = sections.find("benchmark"); it != sections.end()) {
-    for (const auto& key : it->second.order) {
-      const Entry& e = it->second.entries.at(key);
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < it->second.order.size(); ++i) {
+      const std::string& key = it->second.order[i];
+      const Entry& e = it->second.orderEntries[i];
+      if (!seen.insert(key).second) {
+        notices.push_back("key '" + key + "' repeated in [benchmark] (line " +
+                          std::to_string(e.line) + "): the last value is used");
+      }
       if (key == "time_limit") {
         b.timeLimit = r.positive(e, "benchmark", key);
       } else if (key == "mem_limit") {
@@ -223,7 +241,14 @@ BenchmarkSpec readBenchmark(const CfgReader& r, const std::map<std::string, Sect
     }
   }
   if (auto it = sections.find("planner"); it != sections.end()) {
+    std::set<std::string> seen;
     for (const auto& key : it->second.order) {
+      if (!seen.insert(key).second) {
+        if (key.find('.') == std::string::npos && qmpPlannerName(key) != nullptr) {
+          notices.push_back("planner '" + key + "' repeated in [planner]: run once");
+        }
+        continue;  // its first line already said what qmp does with it
+      }
       const auto dot = key.find('.');
       if (dot != std::string::npos && qmpPlannerName(key.substr(0, dot)) != nullptr) {
         notices.push_back("planner parameter '" + key + "' in [planner] ignored");

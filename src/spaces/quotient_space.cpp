@@ -1,6 +1,7 @@
 #include "qmp/spaces/quotient_space.h"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <utility>
@@ -164,7 +165,39 @@ double unweightedMeasure(const ob::StateSpace& space) {
   return m;
 }
 
+/// R p for the unit quaternion of `r` (normalised here).
+std::array<double, 3> rotated(const SO3State& r, const std::array<double, 3>& p) {
+  const double n = std::sqrt(r.x * r.x + r.y * r.y + r.z * r.z + r.w * r.w);
+  const double x = r.x / n, y = r.y / n, z = r.z / n, w = r.w / n;
+  // v + 2 w (q x v) + 2 q x (q x v), q the vector part.
+  const double tx = 2.0 * (y * p[2] - z * p[1]);
+  const double ty = 2.0 * (z * p[0] - x * p[2]);
+  const double tz = 2.0 * (x * p[1] - y * p[0]);
+  return {p[0] + w * tx + (y * tz - z * ty), p[1] + w * ty + (z * tx - x * tz),
+          p[2] + w * tz + (x * ty - y * tx)};
+}
+
+/// The body point's world position: sign +1 projects, -1 lifts.
+void placeSE3(const SE3State& x, const std::array<double, 3>& p, double sign, const double* in,
+              double* out) {
+  const auto rp = rotated(x.rotation(), p);
+  for (int i = 0; i < 3; ++i) out[i] = in[i] + sign * rp[static_cast<std::size_t>(i)];
+}
+void placeSE2(double yaw, const std::array<double, 3>& p, double sign, const double* in,
+              double* out) {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  out[0] = in[0] + sign * (c * p[0] - s * p[1]);
+  out[1] = in[1] + sign * (s * p[0] + c * p[1]);
+}
+
 }  // namespace
+
+BodyPointSpace::BodyPointSpace(unsigned dimension, const std::array<double, 3>& bodyPoint)
+    : ob::RealVectorStateSpace(dimension), bodyPoint_(bodyPoint) {
+  if (dimension != 2 && dimension != 3) {
+    throw std::invalid_argument("BodyPointSpace: the dimension must be 2 or 3");
+  }
+}
 
 std::string describeSpace(const ob::StateSpace& space) {
   const ShapeInfo info = classify(space);
@@ -291,6 +324,9 @@ QuotientSpace::QuotientSpace(ob::StateSpacePtr bundle, ob::StateSpacePtr base)
                      kSupported + ")");
   }
   fibreDim_ = fibre_->getDimension();
+  if (const auto* point = dynamic_cast<const BodyPointSpace*>(base_.get())) {
+    bodyPoint_ = point->bodyPoint();
+  }
 }
 
 double QuotientSpace::fibreMeasure() const {
@@ -308,17 +344,14 @@ void QuotientSpace::project(const ob::State* q, ob::State* p) const {
       return;
     case QuotientKind::SE3_R3: {
       const auto* x = q->as<SE3State>();
-      double* v = p->as<RealState>()->values;
-      v[0] = x->getX();
-      v[1] = x->getY();
-      v[2] = x->getZ();
+      const double xyz[3] = {x->getX(), x->getY(), x->getZ()};
+      placeSE3(*x, bodyPoint_, 1.0, xyz, p->as<RealState>()->values);
       return;
     }
     case QuotientKind::SE2_R2: {
       const auto* x = q->as<SE2State>();
-      double* v = p->as<RealState>()->values;
-      v[0] = x->getX();
-      v[1] = x->getY();
+      const double xy[2] = {x->getX(), x->getY()};
+      placeSE2(x->getYaw(), bodyPoint_, 1.0, xy, p->as<RealState>()->values);
       return;
     }
     case QuotientKind::Rn_Rm:
@@ -333,10 +366,8 @@ void QuotientSpace::project(const ob::State* q, ob::State* p) const {
       return;
     case QuotientKind::SE3Rn_R3: {
       const auto* x = q->as<CompoundState>()->as<SE3State>(0);
-      double* v = p->as<RealState>()->values;
-      v[0] = x->getX();
-      v[1] = x->getY();
-      v[2] = x->getZ();
+      const double xyz[3] = {x->getX(), x->getY(), x->getZ()};
+      placeSE3(*x, bodyPoint_, 1.0, xyz, p->as<RealState>()->values);
       return;
     }
     case QuotientKind::SE2Rn_SE2:
@@ -348,9 +379,8 @@ void QuotientSpace::project(const ob::State* q, ob::State* p) const {
       return;
     case QuotientKind::SE2Rn_R2: {
       const auto* x = q->as<CompoundState>()->as<SE2State>(0);
-      double* v = p->as<RealState>()->values;
-      v[0] = x->getX();
-      v[1] = x->getY();
+      const double xy[2] = {x->getX(), x->getY()};
+      placeSE2(x->getYaw(), bodyPoint_, 1.0, xy, p->as<RealState>()->values);
       return;
     }
     case QuotientKind::SO2n_SO2m: {
@@ -416,17 +446,19 @@ void QuotientSpace::lift(const ob::State* p, const ob::State* c, ob::State* q) c
       bundle_->copyState(q, p);
       return;
     case QuotientKind::SE3_R3: {
-      const double* v = p->as<RealState>()->values;
       auto* x = q->as<SE3State>();
-      x->setXYZ(v[0], v[1], v[2]);
       copyRotation(*c->as<SO3State>(), x->rotation());
+      double xyz[3];
+      placeSE3(*x, bodyPoint_, -1.0, p->as<RealState>()->values, xyz);
+      x->setXYZ(xyz[0], xyz[1], xyz[2]);
       return;
     }
     case QuotientKind::SE2_R2: {
-      const double* v = p->as<RealState>()->values;
       auto* x = q->as<SE2State>();
-      x->setXY(v[0], v[1]);
       x->setYaw(c->as<SO2State>()->value);
+      double xy[2];
+      placeSE2(x->getYaw(), bodyPoint_, -1.0, p->as<RealState>()->values, xy);
+      x->setXY(xy[0], xy[1]);
       return;
     }
     case QuotientKind::Rn_Rm: {
@@ -445,10 +477,11 @@ void QuotientSpace::lift(const ob::State* p, const ob::State* c, ob::State* q) c
       std::copy_n(c->as<RealState>()->values, fibreDim_, realValues(q, 1) + m);
       return;
     case QuotientKind::SE3Rn_R3: {
-      const double* v = p->as<RealState>()->values;
       auto* x = q->as<CompoundState>()->as<SE3State>(0);
-      x->setXYZ(v[0], v[1], v[2]);
       copyRotation(*c->as<CompoundState>()->as<SO3State>(0), x->rotation());
+      double xyz[3];
+      placeSE3(*x, bodyPoint_, -1.0, p->as<RealState>()->values, xyz);
+      x->setXYZ(xyz[0], xyz[1], xyz[2]);
       std::copy_n(realValues(c, 1), fibreDim_ - 3, realValues(q, 1));
       return;
     }
@@ -462,10 +495,11 @@ void QuotientSpace::lift(const ob::State* p, const ob::State* c, ob::State* q) c
       std::copy_n(c->as<RealState>()->values, fibreDim_, realValues(q, 1) + m);
       return;
     case QuotientKind::SE2Rn_R2: {
-      const double* v = p->as<RealState>()->values;
       auto* x = q->as<CompoundState>()->as<SE2State>(0);
-      x->setXY(v[0], v[1]);
       x->setYaw(c->as<CompoundState>()->as<SO2State>(0)->value);
+      double xy[2];
+      placeSE2(x->getYaw(), bodyPoint_, -1.0, p->as<RealState>()->values, xy);
+      x->setXY(xy[0], xy[1]);
       std::copy_n(realValues(c, 1), fibreDim_ - 1, realValues(q, 1));
       return;
     }
@@ -483,7 +517,13 @@ void QuotientSpace::lift(const ob::State* p, const ob::State* c, ob::State* q) c
 std::string QuotientSpace::describe() const {
   const std::string fibre = fibreDim_ == 0 ? "empty" : describeSpace(*fibre_);
   if (!base_) return describeSpace(*bundle_) + " (first level, fibre " + fibre + ")";
-  return describeSpace(*bundle_) + " -> " + describeSpace(*base_) + " (fibre " + fibre + ")";
+  std::string point;
+  if (bodyPoint_ != std::array<double, 3>{{0.0, 0.0, 0.0}}) {
+    point = ", body point (" + std::to_string(bodyPoint_[0]) + ", " +
+            std::to_string(bodyPoint_[1]) + ", " + std::to_string(bodyPoint_[2]) + ")";
+  }
+  return describeSpace(*bundle_) + " -> " + describeSpace(*base_) + " (fibre " + fibre + point +
+         ")";
 }
 
 }  // namespace qmp::spaces

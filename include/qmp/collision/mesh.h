@@ -15,9 +15,13 @@
 ///   DAEs declare centimetres but store metres, and their URDF compensates
 ///   with scale 100: unit and scale cancel and the result is in metres, which
 ///   is what the URDF's author meant for a unit-honouring loader.
-/// - COLLADA `<up_axis>` is ignored (AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION):
-///   assimp would rotate Z_UP files into Y-up, but URDF meshes are given in
-///   the link frame as stored, which is what ROS tools (RViz, MoveIt) show.
+/// - COLLADA `<up_axis>`: MeshLoadOptions::upAxis says. UpAxis::Ignore
+///   (the default; AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION) keeps the
+///   coordinates as stored, which is how URDF meshes are meant (the link
+///   frame, as RViz and MoveIt show them). UpAxis::Honour is assimp's default
+///   and what OMPL.app does for .cfg problems: a Z_UP file is turned into
+///   Y-up, (x, y, z) -> (x, z, -y), a rotation of -90 degrees about x; an
+///   X_UP file (x, y, z) -> (-y, x, z); Y_UP is unchanged.
 /// - The URDF scale is applied per axis after the node transforms.
 /// - Faces are triangulated; points and lines are dropped.
 ///
@@ -46,16 +50,37 @@ struct TriangleMesh {
   std::vector<Eigen::Vector3i> triangles;  ///< indices into vertices
 };
 
+/// How a file's declared orientation is treated (see the file comment).
+struct MeshLoadOptions {
+  enum class UpAxis { Ignore, Honour };
+  UpAxis upAxis{UpAxis::Ignore};
+
+  bool operator<(const MeshLoadOptions& o) const { return upAxis < o.upAxis; }
+};
+
 /// Reads `path` (STL, OBJ, DAE or any format assimp knows), see the file
 /// comment for the conventions. @throws qmp::InputError naming the file.
 TriangleMesh loadMesh(const std::string& path,
-                      const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
+                      const Eigen::Vector3d& scale = Eigen::Vector3d::Ones(),
+                      const MeshLoadOptions& options = {});
+
+/// The point OMPL.app puts at a robot's origin (RigidBodyGeometry's robot
+/// centre): the mean of the vertices of the file as OMPL.app imports it
+/// (assimp's up axis honoured; its GenNormals, Triangulate,
+/// JoinIdenticalVertices, SortByPType and OptimizeGraph steps, so that a
+/// vertex counts once per distinct normal), after node transforms.
+/// @throws qmp::InputError naming the file.
+Eigen::Vector3d omplAppRobotCenter(const std::string& path);
 
 /// Loads each (path, scale) once, so that a robot that reuses a mesh on many
 /// links (Baxter: 20 references to 11 files) reads it once. The loaded
 /// meshes are immutable and shared. Safe to call from several threads.
 class MeshCache {
  public:
+  /// Every mesh of this cache is loaded with `options`.
+  explicit MeshCache(MeshLoadOptions options = {}) : options_(options) {}
+  const MeshLoadOptions& options() const { return options_; }
+
   /// The mesh of `path` at `scale`, loaded on first use.
   /// @throws qmp::InputError as loadMesh does (nothing is cached then).
   std::shared_ptr<const TriangleMesh> load(const std::string& path,
@@ -65,6 +90,7 @@ class MeshCache {
 
  private:
   using Key = std::pair<std::string, std::array<double, 3>>;
+  MeshLoadOptions options_;
   mutable std::mutex mutex_;
   std::map<Key, std::shared_ptr<const TriangleMesh>> meshes_;
 };

@@ -18,13 +18,31 @@
 ///   (or one SO2 for n = 1).
 /// The base always takes the first coordinates of the bundle. Any other pair
 /// throws InputError naming both spaces.
+///
+/// A base R3 (R2) that is a BodyPointSpace holds the position of a point p
+/// of the body, given in the body frame, rather than of its origin: the maps
+/// SE3 -> R3 (and SE3xR^n -> R3, SE2 -> R2, SE2xR^n -> R2) then project
+/// (x, R) to x + R p and lift (y, R) to (y - R p, R).
 #pragma once
 
+#include <array>
 #include <string>
 
 #include <ompl/base/StateSpace.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 
 namespace qmp::spaces {
+
+/// R2 or R3 whose state is where the body point `bodyPoint` (body frame;
+/// in R2 its z is unused) is in the world. Otherwise a RealVectorStateSpace.
+class BodyPointSpace : public ompl::base::RealVectorStateSpace {
+ public:
+  BodyPointSpace(unsigned dimension, const std::array<double, 3>& bodyPoint);
+  const std::array<double, 3>& bodyPoint() const { return bodyPoint_; }
+
+ private:
+  std::array<double, 3> bodyPoint_;
+};
 
 enum class QuotientKind {
   First,       ///< level 1: no base, fibre = bundle
@@ -73,6 +91,7 @@ class QuotientSpace {
   QuotientKind kind_{QuotientKind::First};
   unsigned fibreDim_{0};
   unsigned baseRealDim_{0};  // number of R^n coordinates the base keeps
+  std::array<double, 3> bodyPoint_{{0.0, 0.0, 0.0}};  // of a BodyPointSpace base
 };
 
 }  // namespace qmp::spaces
