@@ -20,6 +20,10 @@ constexpr double kWeldFraction = 1e-7;
 // A triangle has area when twice its area exceeds this fraction of the
 // squared diagonal (as collision::loadMesh decides).
 constexpr double kAreaFraction = 1e-12;
+// A point is inside where the winding number's magnitude is at least this:
+// 1 inside a closed part, 1/2 exactly on a surface, so a margin keeps
+// points on a flat open sheet outside.
+constexpr double kInside = 0.6;
 // How many best candidates the pattern search refines.
 constexpr std::size_t kRefined = 4;
 
@@ -71,26 +75,31 @@ struct Candidate {
   double depth;
 };
 
-/// Moves `c` while its depth grows: steps along the axes, halved when no
-/// step helps, for a fixed number of evaluations.
+/// Moves `c` while its depth grows: steps to the 26 (in the plane 8)
+/// neighbours of a cube of side 2 step (diagonals too, so that a centre
+/// held by two faces at once still moves), halved when no step helps, for
+/// a fixed number of evaluations.
 Candidate refine(const SolidMesh& mesh, Candidate c, double step, bool planar) {
-  const int axes = planar ? 2 : 3;
-  for (int evaluations = 0; evaluations < 240 && step > 1e-4 * c.depth;) {
-    bool moved = false;
-    for (int a = 0; a < axes && !moved; ++a) {
-      for (double sign : {1.0, -1.0}) {
-        Vector3d p = c.point;
-        p[a] += sign * step;
-        const double d = solidDepth(mesh, p);
-        ++evaluations;
-        if (d > c.depth) {
-          c = {p, d};
-          moved = true;
-          break;
-        }
+  std::vector<Vector3d> moves;
+  for (int x = -1; x <= 1; ++x) {
+    for (int y = -1; y <= 1; ++y) {
+      for (int z = planar ? 0 : -1; z <= (planar ? 0 : 1); ++z) {
+        if (x != 0 || y != 0 || z != 0) moves.emplace_back(x, y, z);
       }
     }
-    if (!moved) step *= 0.5;
+  }
+  for (int evaluations = 0; evaluations < 800 && step > 1e-6 * c.depth;) {
+    Candidate next = c;
+    for (const Vector3d& m : moves) {
+      const Vector3d p = c.point + step * m;
+      const double d = solidDepth(mesh, p);
+      ++evaluations;
+      if (d > next.depth) next = {p, d};
+    }
+    if (next.depth > c.depth)
+      c = next;
+    else
+      step *= 0.5;
   }
   return c;
 }
@@ -181,7 +190,7 @@ double surfaceDistance(const SolidMesh& mesh, const Vector3d& p) {
 double solidDepth(const SolidMesh& mesh, const Vector3d& p) {
   if (mesh.triangles.empty()) return -std::numeric_limits<double>::infinity();
   const double d = surfaceDistance(mesh, p);
-  return std::abs(windingNumber(mesh, p)) >= 0.5 ? d : -d;
+  return std::abs(windingNumber(mesh, p)) >= kInside ? d : -d;
 }
 
 InscribedSphere largestInscribedSphere(const SolidMesh& mesh, bool planar, double budget) {
@@ -201,11 +210,15 @@ InscribedSphere largestInscribedSphere(const SolidMesh& mesh, bool planar, doubl
   Vector3d side = mesh.upper - mesh.lower;
   if (planar) side.z() = 0.0;
   const int axes = planar ? 2 : 3;
+  // Sides below a hundredth of the diagonal count as that much, so that a
+  // flat box cannot ask for a grid finer than gridPoints.
   double volume = 1.0;
-  for (int a = 0; a < axes; ++a) volume *= std::max(side[a], 1e-12 * side.norm());
+  for (int a = 0; a < axes; ++a) volume *= std::max(side[a], 0.01 * side.norm());
   const double h = std::pow(volume / static_cast<double>(gridPoints), 1.0 / axes);
   std::array<int, 3> n{1, 1, 1};
-  for (int a = 0; a < axes; ++a) n[a] = std::max(1, static_cast<int>(std::lround(side[a] / h)));
+  for (int a = 0; a < axes; ++a) {
+    n[a] = static_cast<int>(std::clamp(std::round(side[a] / h), 1.0, double(gridPoints)));
+  }
   for (int i = 0; i < n[0]; ++i) {
     for (int j = 0; j < n[1]; ++j) {
       for (int k = 0; k < n[2]; ++k) {
@@ -246,8 +259,9 @@ InscribedSphere largestInscribedSphere(const SolidMesh& mesh, bool planar, doubl
 
   std::vector<Candidate> inside;
   for (const Vector3d& p : points) {
-    if (std::abs(windingNumber(mesh, p)) < 0.5) continue;
-    inside.push_back({p, surfaceDistance(mesh, p)});
+    if (std::abs(windingNumber(mesh, p)) < kInside) continue;
+    const double d = surfaceDistance(mesh, p);
+    if (d > 0.0) inside.push_back({p, d});  // not a point on the surface itself
   }
   out.candidates = points.size();
   std::ostringstream note;
@@ -256,7 +270,7 @@ InscribedSphere largestInscribedSphere(const SolidMesh& mesh, bool planar, doubl
   if (mesh.repeatedFaces > 0) note << ", " << mesh.repeatedFaces << " repeated faces dropped";
   if (mesh.boundaryEdges > 0) {
     note << ", the mesh is open (" << mesh.boundaryEdges
-         << " boundary edges; inside means a winding number of at least 1/2)";
+         << " boundary edges; inside means a winding number of at least 0.6)";
   }
   if (inside.empty()) {
     note << ": none is inside the mesh";

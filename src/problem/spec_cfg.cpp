@@ -250,7 +250,7 @@ BenchmarkSpec readBenchmark(const CfgReader& r, const std::map<std::string, Sect
         continue;  // its first line already said what qmp does with it
       }
       const auto dot = key.find('.');
-      if (dot != std::string::npos && qmpPlannerName(key.substr(0, dot)) != nullptr) {
+      if (dot != std::string::npos) {
         notices.push_back("planner parameter '" + key + "' in [planner] ignored");
         continue;
       }
