@@ -424,6 +424,10 @@ Problem buildProblem(const ProblemSpec& spec, const BuildOptions& options) {
              "the root link's geometry does not contain the sphere's centre, so no sphere "
              "fits; give sphere.radius");
       }
+      if (spec.robot.base == robot::BaseType::Planar && level.offset.z() != 0.0) {
+        fail(spec, field + ".disk.offset",
+             "a disk's centre must have z = 0: the disk moves in the plane of the base");
+      }
       r.layout.bodyPoint = level.offset;
       const double d = level.delta.value_or(delta);
       r.sphereRadius = radius * d;
