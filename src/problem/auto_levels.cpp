@@ -7,11 +7,11 @@
 
 #include <ompl/util/RandomNumbers.h>
 
+#include "auto_levels_solid.h"
 #include "qmp/collision/robot_checker.h"
 #include "qmp/spaces/owned_state.h"
 #include "qmp/spaces/quotient_space.h"
 #include "qmp/spaces/sampling.h"
-#include "auto_levels_solid.h"
 #include "shape_depth.h"
 
 namespace qmp::problem::detail {

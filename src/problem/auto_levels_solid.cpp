@@ -222,8 +222,7 @@ InscribedSphere largestInscribedSphere(const SolidMesh& mesh, bool planar, doubl
   for (int i = 0; i < n[0]; ++i) {
     for (int j = 0; j < n[1]; ++j) {
       for (int k = 0; k < n[2]; ++k) {
-        Vector3d p = mesh.lower + Vector3d((i + 0.5) * side.x() / n[0],
-                                           (j + 0.5) * side.y() / n[1],
+        Vector3d p = mesh.lower + Vector3d((i + 0.5) * side.x() / n[0], (j + 0.5) * side.y() / n[1],
                                            (k + 0.5) * side.z() / n[2]);
         if (planar) p.z() = 0.0;
         points.push_back(p);
@@ -250,8 +249,8 @@ InscribedSphere largestInscribedSphere(const SolidMesh& mesh, bool planar, doubl
       const Vector3d o = centre + 1e-9 * side.norm() * d;
       double hit = std::numeric_limits<double>::infinity();
       for (const Vector3i& u : mesh.triangles) {
-        hit = std::min(hit, rayDistance(o, d, mesh.vertices[u[0]], mesh.vertices[u[1]],
-                                        mesh.vertices[u[2]]));
+        hit = std::min(
+            hit, rayDistance(o, d, mesh.vertices[u[0]], mesh.vertices[u[1]], mesh.vertices[u[2]]));
       }
       if (std::isfinite(hit)) points.push_back(o + 0.5 * hit * d);
     }

@@ -37,8 +37,8 @@ double windingNumber(const SolidMesh& mesh, const Eigen::Vector3d& p);
 /// Distance from `p` to the nearest triangle.
 double surfaceDistance(const SolidMesh& mesh, const Eigen::Vector3d& p);
 
-/// > 0 inside (|winding number| >= 0.6, a margin over the 1/2 of a surface): the distance to the surface;
-/// < 0 outside: minus that distance.
+/// > 0 inside (|winding number| >= 0.6, a margin over the 1/2 of a surface): the distance to the
+/// surface; < 0 outside: minus that distance.
 double solidDepth(const SolidMesh& mesh, const Eigen::Vector3d& p);
 
 /// The largest sphere found inside a mesh.

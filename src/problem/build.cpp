@@ -8,6 +8,7 @@
 #include <ompl/base/spaces/SE3StateSpace.h>
 
 #include "auto_levels.h"
+#include "build_geometry.h"
 #include "level_robot.h"
 #include "qmp/collision/geometry.h"
 #include "qmp/collision/robot_geometry.h"
@@ -32,40 +33,6 @@ namespace {
 /// resolution, so that a mesh with a zero-thickness sliver cannot make the
 /// motion checks take forever.
 constexpr double kMinResolution = 0.002;
-/// The certificate's step in a world in metres (docs/problem-format.md).
-constexpr double kCertificateResolution = 0.002;
-/// A world whose bounding box has a side longer than this many units is
-/// taken as not being in metres (OMPL.app's worlds are in hundreds of units).
-constexpr double kMetreWorldSide = 100.0;
-/// The certificate's step is never below this fraction of its cap, so that
-/// a sliver of a mesh cannot make certification take forever.
-constexpr double kCertificateFloorFraction = 0.1;
-
-/// The certificate's step (metres of the largest robot-point displacement,
-/// or of the world's unit): at most the thinnest part of the robot and of
-/// the world, and at most a cap of 2 mm in a world in metres; in a larger
-/// world (see kMetreWorldSide), the cap is the same fraction of the robot's
-/// size (2 mm per metre of its diameter about the base origin). Never below
-/// a tenth of the cap.
-double certificationStep(const collision::World& world, const LevelRobot& robot,
-                         std::vector<std::string>& notices) {
-  double cap = kCertificateResolution;
-  const bool metres =
-      world.empty() || (world.bounds().upper - world.bounds().lower).maxCoeff() <= kMetreWorldSide;
-  const double robotSize = 2.0 * robot.reach.baseRadius;
-  if (!metres && robotSize > 0.0) cap = kCertificateResolution * robotSize;
-  const double thinnest = std::min(robot.thinnest, world.thinnestPart());
-  const double step = std::max(kCertificateFloorFraction * cap, std::min(cap, thinnest));
-  if (!metres) {
-    std::ostringstream note;
-    note << "the world is larger than " << kMetreWorldSide
-         << " units, so not taken as metres: certified at " << step << " units (" << step / robotSize
-         << " of the robot's size)";
-    notices.push_back(note.str());
-  }
-  return step;
-}
-
 std::string fileOf(const ProblemSpec& spec) {
   return std::filesystem::path(spec.sourcePath).filename().string();
 }
@@ -480,21 +447,8 @@ Problem buildProblem(const ProblemSpec& spec, const BuildOptions& options) {
 
   Eigen::Vector3d lower, upper;
   baseBounds(spec, *world, robotRadius, lower, upper);
-  if (!world->empty()) {
-    const int axes = spec.robot.base == robot::BaseType::Planar ? 2 : 3;
-    const auto& wb = world->bounds();
-    bool overlap = true;
-    for (int i = 0; i < axes; ++i) {
-      overlap = overlap && wb.lower[i] <= upper[i] && wb.upper[i] >= lower[i];
-    }
-    if (!overlap) {
-      std::ostringstream note;
-      note << "the world's box [" << wb.lower.transpose() << "] - [" << wb.upper.transpose()
-           << "] does not overlap the robot's bounds [" << lower.transpose() << "] - ["
-           << upper.transpose() << "]: check the world's units and up axis";
-      problem.notices.push_back(note.str());
-    }
-  }
+  detail::noteWorldOutsideBounds(
+      *world, lower, upper, spec.robot.base == robot::BaseType::Planar ? 2 : 3, problem.notices);
 
   // Spaces, checkers and motion validators.
   const double worldThinnest = world->thinnestPart();
@@ -611,7 +565,7 @@ Problem buildProblem(const ProblemSpec& spec, const BuildOptions& options) {
 
   // Certification on a checker of its own, at a step from the geometry.
   auto fine = std::make_shared<ob::SpaceInformation>(fullSi->getStateSpace());
-  const double certRes = certificationStep(*world, robots.back(), problem.notices);
+  const double certRes = detail::certificationStep(*world, robots.back(), problem.notices);
   detail::wireLevel(fine, robots.back(), certRes);
   problem.certify = makeCertifier(fine);
   problem.certificateSi = fine;

@@ -104,7 +104,8 @@ ob::StateSpacePtr makeLevelSpace(const LevelLayout& layout, const robot::Model& 
       // The body point ranges over the base box grown by its distance.
       const Eigen::Vector3d& p = layout.bodyPoint;
       const double reach = n == 2 ? p.head<2>().norm() : p.norm();
-      auto r = std::make_shared<spaces::BodyPointSpace>(n, std::array<double, 3>{p.x(), p.y(), p.z()});
+      auto r =
+          std::make_shared<spaces::BodyPointSpace>(n, std::array<double, 3>{p.x(), p.y(), p.z()});
       r->setBounds(baseBounds(n, lower - Eigen::Vector3d::Constant(reach),
                               upper + Eigen::Vector3d::Constant(reach)));
       return r;

@@ -19,9 +19,9 @@ using Eigen::Vector3d;
 /// nesting check asks about the same few meshes many times.
 double meshDepth(const std::shared_ptr<const collision::TriangleMesh>& mesh, const Vector3d& p) {
   static std::mutex mutex;
-  static std::map<const collision::TriangleMesh*,
-                  std::pair<std::weak_ptr<const collision::TriangleMesh>,
-                            std::shared_ptr<const SolidMesh>>>
+  static std::map<
+      const collision::TriangleMesh*,
+      std::pair<std::weak_ptr<const collision::TriangleMesh>, std::shared_ptr<const SolidMesh>>>
       solids;
   std::shared_ptr<const SolidMesh> solid;
   {

@@ -27,8 +27,8 @@ struct Entry {
 /// One [section] of the file, its keys in the order written.
 struct Section {
   int line{0};
-  std::vector<std::string> order;       ///< every key line, repeats included
-  std::vector<Entry> orderEntries;      ///< the value of each line of `order`
+  std::vector<std::string> order;        ///< every key line, repeats included
+  std::vector<Entry> orderEntries;       ///< the value of each line of `order`
   std::map<std::string, Entry> entries;  ///< the last value of each key
 };
 

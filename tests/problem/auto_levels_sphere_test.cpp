@@ -101,7 +101,8 @@ TEST(InscribedSphere, OfAnOpenMeshIsStillFoundAndTheNoteSaysOpen) {
 }
 
 TEST(InscribedSphere, EmptyAndDegenerateMeshesGetANoteNotACrash) {
-  const qd::InscribedSphere empty = qd::largestInscribedSphere(qd::makeSolid(TriangleMesh{}), false);
+  const qd::InscribedSphere empty =
+      qd::largestInscribedSphere(qd::makeSolid(TriangleMesh{}), false);
   EXPECT_FALSE(empty.found);
   EXPECT_NE(empty.note.find("empty or degenerate"), std::string::npos);
   TriangleMesh line;
@@ -148,8 +149,7 @@ TEST(AutoLevels, AnLShapedRobotWhoseOriginIsOutsideItGetsASphereAtABodyPoint) {
   const double* v = s.get()->as<ompl::base::RealVectorStateSpace::StateType>()->values;
   EXPECT_LT((Vector3d(v[0], v[1], v[2]) - offset).norm(), 1e-12);
   const bool noted = std::any_of(p.notices.begin(), p.notices.end(), [](const std::string& n) {
-    return n.find("kept the best (its quotient map projects that body point)") !=
-           std::string::npos;
+    return n.find("kept the best (its quotient map projects that body point)") != std::string::npos;
   });
   EXPECT_TRUE(noted);
   // The sphere found has radius 0.5 (an arm's half width), inflated by delta.

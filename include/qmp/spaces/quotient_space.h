@@ -45,8 +45,8 @@ class BodyPointSpace : public ompl::base::RealVectorStateSpace {
 };
 
 enum class QuotientKind {
-  First,       ///< level 1: no base, fibre = bundle
-  Identity,    ///< bundle == base, empty fibre
+  First,     ///< level 1: no base, fibre = bundle
+  Identity,  ///< bundle == base, empty fibre
   SE3_R3,
   SE2_R2,
   Rn_Rm,
@@ -90,7 +90,7 @@ class QuotientSpace {
   ompl::base::StateSpacePtr bundle_, base_, fibre_;
   QuotientKind kind_{QuotientKind::First};
   unsigned fibreDim_{0};
-  unsigned baseRealDim_{0};  // number of R^n coordinates the base keeps
+  unsigned baseRealDim_{0};                           // number of R^n coordinates the base keeps
   std::array<double, 3> bodyPoint_{{0.0, 0.0, 0.0}};  // of a BodyPointSpace base
 };
 
