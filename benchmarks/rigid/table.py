@@ -20,7 +20,7 @@ def cell(p):
         return "-"
     text = "%d/%d" % (p["solved"], p["runs"])
     if p["solved"] > 0:
-        text += " %.3g s" % p["median_time"]
+        text += ", %.3g s" % p["median_time"]
     if p.get("uncertified"):
         text += " (%d uncertified)" % p["uncertified"]
     return text
@@ -37,7 +37,8 @@ def main():
         rows.append("| %s | %s |" % (name, " | ".join(cell(by_name.get(n)) for n in PLANNERS)))
     table = [
         "<!-- table -->",
-        "Solved runs / runs, and the median time of the solved runs (certified paths only).",
+        "Solved runs / runs (certified paths only), and the median time over all runs, an",
+        "unsolved run counting as the time limit (shown where at least one run solved).",
         "",
         "Command: `%s`, %s." % (command, datetime.date.today().isoformat()),
         "",

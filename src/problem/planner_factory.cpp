@@ -59,8 +59,13 @@ class OwningQRRT : public og::QRRT {
     for (std::size_t k = quotientSpaces_.size() - 1; k > 0; --k) {
       const ob::SpaceInformationPtr& base = quotientSpaces_[k - 1]->getSpaceInformation();
       ob::ScopedState<> startK(base), goalK(base);
-      quotientSpaces_[k]->projectQ0(start, startK.get());
-      quotientSpaces_[k]->projectQ0(goalState, goalK.get());
+      // qmp's projection, which knows body-point levels (a sphere centred
+      // off the base origin, spaces::BodyPointSpace); OMPL's projectQ0 would
+      // put the sphere at the origin, where it may not fit.
+      const spaces::QuotientSpace quotient(
+          quotientSpaces_[k]->getSpaceInformation()->getStateSpace(), base->getStateSpace());
+      quotient.project(start, startK.get());
+      quotient.project(goalState, goalK.get());
       auto pdefK = std::make_shared<ob::ProblemDefinition>(base);
       pdefK->setStartAndGoalStates(startK.get(), goalK.get(), threshold);  // copies
       quotientSpaces_[k - 1]->setProblemDefinition(pdefK);
