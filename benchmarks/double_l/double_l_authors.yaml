@@ -5,6 +5,9 @@
 #
 # Run: qmp bench benchmarks/double_l/double_l_authors.yaml \
 #        --planners qmp,prm,rrtconnect,est,kpiece,qrrt --runs 10 --time-limit 60
+# A brief run (--planners prm,rrtconnect,kpiece,est,qrrt,qmp --runs 3
+# --time-limit 10 --seed 1, 2026-12-16, a 2-core machine shared with builds):
+# qmp 3/3 (median 0.35 s), prm 1/3, kpiece 1/3, rrtconnect, est, qrrt 0/3.
 name: double-l-authors
 robot:
   urdf: double_l.urdf

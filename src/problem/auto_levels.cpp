@@ -307,6 +307,21 @@ void pointsOfShape(const collision::Shape& shape, const Eigen::Isometry3d& pose,
   }
 }
 
+/// The number of random configurations the nesting check tries: `samples`,
+/// fewer for a level with large meshes, so that each point's inside test
+/// (a pass over every triangle) stays within a fixed budget.
+unsigned nestingConfigurations(const LevelRobot& outer, unsigned samples) {
+  constexpr double kTriangleTests = 4e7;  // points x triangles, over all configurations
+  constexpr unsigned kFewest = 20;
+  std::size_t triangles = 0;
+  for (const auto& s : outer.checker->geometry().shapes()) {
+    if (s.shape.mesh) triangles += s.shape.mesh->triangles.size();
+  }
+  const double perConfiguration = 8.0 * static_cast<double>(std::max<std::size_t>(1, triangles));
+  const double fit = kTriangleTests / perConfiguration;
+  return fit >= samples ? samples : std::max(kFewest, static_cast<unsigned>(fit));
+}
+
 }  // namespace
 
 void checkNesting(Problem& problem, const std::vector<LevelRobot>& robots, unsigned samples) {
@@ -335,7 +350,8 @@ void checkNesting(Problem& problem, const std::vector<LevelRobot>& robots, unsig
     double worst = 0.0;
     std::string worstLink;
     std::vector<Sample> points;
-    for (unsigned i = 0; i < samples; ++i) {
+    const unsigned configurations = nestingConfigurations(outer, samples);
+    for (unsigned i = 0; i < configurations; ++i) {
       spaces::sampleUniform(*bundle, rng, q.get());
       quotient.project(q.get(), p.get());
       Eigen::Isometry3d ob, nb;
@@ -377,7 +393,7 @@ void checkNesting(Problem& problem, const std::vector<LevelRobot>& robots, unsig
           << " sticks out by up to " << worst << " m";
       if (nested.isSphere()) msg << " (delta inflates the sphere on purpose, heuristic c)";
     } else {
-      msg << "nesting: level " << k << " lies inside level " << k + 1 << " (" << samples
+      msg << "nesting: level " << k << " lies inside level " << k + 1 << " (" << configurations
           << " random configurations)";
     }
     problem.levels[k - 1].nesting = msg.str();

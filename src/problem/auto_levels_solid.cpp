@@ -78,8 +78,8 @@ struct Candidate {
 /// Moves `c` while its depth grows: steps to the 26 (in the plane 8)
 /// neighbours of a cube of side 2 step (diagonals too, so that a centre
 /// held by two faces at once still moves), halved when no step helps, for
-/// a fixed number of evaluations.
-Candidate refine(const SolidMesh& mesh, Candidate c, double step, bool planar) {
+/// at most `budget` evaluations.
+Candidate refine(const SolidMesh& mesh, Candidate c, double step, bool planar, int budget) {
   std::vector<Vector3d> moves;
   for (int x = -1; x <= 1; ++x) {
     for (int y = -1; y <= 1; ++y) {
@@ -88,7 +88,7 @@ Candidate refine(const SolidMesh& mesh, Candidate c, double step, bool planar) {
       }
     }
   }
-  for (int evaluations = 0; evaluations < 800 && step > 1e-6 * c.depth;) {
+  for (int evaluations = 0; evaluations < budget && step > 1e-6 * c.depth;) {
     Candidate next = c;
     for (const Vector3d& m : moves) {
       const Vector3d p = c.point + step * m;
@@ -200,11 +200,14 @@ InscribedSphere largestInscribedSphere(const SolidMesh& mesh, bool planar, doubl
     return out;
   }
   const double tris = static_cast<double>(mesh.triangles.size());
-  // Each candidate costs two passes over the triangles; the refinement
-  // about kRefined * 240 evaluations; the medial rays one pass each.
+  // A candidate, like a refinement step, costs two passes over the
+  // triangles (winding number and distance); a medial ray one pass.
   const double evaluations = std::max(64.0, budget / (2.0 * tris));
   const auto gridPoints = static_cast<std::size_t>(std::clamp(evaluations * 0.4, 27.0, 8000.0));
   const auto rays = static_cast<std::size_t>(std::clamp(evaluations * 0.1, 16.0, 1000.0));
+  // The refinement's share: about half of the budget, over kRefined searches.
+  const int refineEvaluations =
+      static_cast<int>(std::clamp(evaluations * 0.5 / kRefined, 60.0, 800.0));
 
   std::vector<Vector3d> points;
   Vector3d side = mesh.upper - mesh.lower;
@@ -280,7 +283,8 @@ InscribedSphere largestInscribedSphere(const SolidMesh& mesh, bool planar, doubl
             [](const Candidate& x, const Candidate& y) { return x.depth > y.depth; });
   Candidate best = inside.front();
   for (std::size_t i = 0; i < std::min(kRefined, inside.size()); ++i) {
-    const Candidate c = refine(mesh, inside[i], 0.5 * std::min(h, inside[i].depth), planar);
+    const Candidate c =
+        refine(mesh, inside[i], 0.5 * std::min(h, inside[i].depth), planar, refineEvaluations);
     if (c.depth > best.depth) best = c;
   }
   out.found = best.depth > 0.0;
