@@ -1,6 +1,7 @@
 #include "qmp/collision/mesh.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 
@@ -102,6 +103,24 @@ const aiScene* readScene(Assimp::Importer& importer, const std::string& path, un
 }
 
 }  // namespace
+
+Eigen::Matrix3d upAxisRotation(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext != ".dae") return Eigen::Matrix3d::Identity();
+  Eigen::Matrix4d root[2];
+  for (int honour = 0; honour < 2; ++honour) {
+    Assimp::Importer importer;
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, honour == 0);
+    root[honour] = toEigen(readScene(importer, path, 0)->mRootNode->mTransformation);
+  }
+  const Eigen::Matrix3d turn =
+      root[1].topLeftCorner<3, 3>() * root[0].topLeftCorner<3, 3>().inverse();
+  // Only a turn (the unit scale cancels); round off what the float
+  // matrices leave.
+  return turn.unaryExpr([](double x) { return std::abs(x) < 1e-6 ? 0.0 : x; });
+}
 
 Eigen::Vector3d omplAppRobotCenter(const std::string& path) {
   Assimp::Importer importer;

@@ -79,8 +79,11 @@ robot::Model rigidMeshModel(const ProblemSpec& spec, std::vector<std::string>& n
   robot::Geometry g;
   g.kind = robot::Geometry::Kind::Mesh;
   g.meshPath = spec.robotMesh;
+  // The mesh is loaded as stored; its link frame turns COLLADA's up axis
+  // (so that a viewer drawing the link sees what the checker sees).
   Eigen::Vector3d centre = collision::omplAppRobotCenter(spec.robotMesh);
   if (spec.is2d) centre.z() = 0.0;
+  g.origin.linear() = collision::upAxisRotation(spec.robotMesh);
   g.origin.translation() = -centre;
   if (centre.norm() > 0.0) {
     std::ostringstream note;
@@ -285,15 +288,19 @@ Problem buildProblem(const ProblemSpec& spec, const BuildOptions& options) {
   });
   for (const auto& w : model->warnings) problem.notices.push_back(w);
   // .cfg meshes are read as OMPL.app reads them (COLLADA's up axis
-  // honoured); meshes named by a URDF keep the ROS convention (mesh.h).
-  collision::MeshLoadOptions meshOptions;
-  if (spec.fromCfg) meshOptions.upAxis = collision::MeshLoadOptions::UpAxis::Honour;
-  auto meshes = std::make_shared<collision::MeshCache>(meshOptions);
+  // honoured: the world's by the loader, the robot's by its link frame);
+  // meshes named by a URDF keep the ROS convention (mesh.h).
+  auto meshes = std::make_shared<collision::MeshCache>();
   collision::ShapeFactory factory(meshes);
   auto geometry = inField(spec, robotField, robotFile, [&] {
     return std::make_shared<const collision::RobotGeometry>(*model, factory);
   });
-  auto world = buildWorld(spec, packages, meshes);
+  auto worldMeshes = meshes;
+  if (spec.fromCfg) {
+    worldMeshes = std::make_shared<collision::MeshCache>(
+        collision::MeshLoadOptions{collision::MeshLoadOptions::UpAxis::Honour});
+  }
+  auto world = buildWorld(spec, packages, worldMeshes);
 
   collision::RobotCollisionChecker::LinkPairs disabled;
   if (!spec.robot.srdf.empty()) {

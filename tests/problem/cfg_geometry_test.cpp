@@ -112,7 +112,18 @@ TEST_F(CfgGeometry, ZUpColladaIsTurnedToYUpAsAssimpAndOmplAppDo) {
   // Centred and 2 high, the robot clears block.stl (top at z = 0.5) from
   // z = 1.5 up: 1.6 is free, 1.4 is not (it would be free up to 2.0 if
   // the up axis were ignored, 3 high).
-  EXPECT_NO_THROW(qp::loadProblemFile(kData + "z_up_robot.cfg"));
+  EXPECT_TRUE(qmp::collision::upAxisRotation(file).isApprox(
+      Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix()));
+  EXPECT_TRUE(qmp::collision::upAxisRotation(kData + "y_up_box.dae").isIdentity());
+  EXPECT_TRUE(qmp::collision::upAxisRotation(kData + "block.stl").isIdentity());
+  // The robot's link frame carries the turn, so that whatever draws the
+  // link (qmp view) sees what the checker sees.
+  const qp::Problem robot = qp::loadProblemFile(kData + "z_up_robot.cfg");
+  const auto& g = robot.scene->model->links[0].collision.at(0);
+  // The corner (1, 2, 3) as stored turns to (1, 3, -2), then less the
+  // centre (0.5, 1.5, -1).
+  const Eigen::Vector3d corner = g.origin * Eigen::Vector3d(1, 2, 3);
+  EXPECT_LT((corner - Eigen::Vector3d(0.5, 1.5, -1.0)).norm(), 1e-9) << corner.transpose();
   EXPECT_HAS(buildError(writeCfg("z_up_box.dae", "block.stl", 0, 0, 1.4)), "in collision");
   // The world is read the same way.
   const qp::Problem world = qp::loadProblemFile(writeCfg("block.stl", "z_up_box.dae", 0, 0, 3));

@@ -64,6 +64,13 @@ TriangleMesh loadMesh(const std::string& path,
                       const Eigen::Vector3d& scale = Eigen::Vector3d::Ones(),
                       const MeshLoadOptions& options = {});
 
+/// The rotation that UpAxis::Honour applies to the file at `path` (COLLADA's
+/// up axis turned to Y-up; the identity for other formats), so that a
+/// caller can load a mesh as stored and turn it itself, as the .cfg robot
+/// does in its link frame (so that whatever draws the link sees the turn).
+/// @throws qmp::InputError naming the file.
+Eigen::Matrix3d upAxisRotation(const std::string& path);
+
 /// The point OMPL.app puts at a robot's origin (RigidBodyGeometry's robot
 /// centre): the mean of the vertices of the file as OMPL.app imports it
 /// (assimp's up axis honoured; its GenNormals, Triangulate,
