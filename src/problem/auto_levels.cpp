@@ -199,7 +199,11 @@ LevelSpec bodySphereLevel(const robot::Model& model, const collision::RobotGeome
       << best.centre.x() << ", " << best.centre.y() << ", " << best.centre.z() << ")";
   if (atOrigin >= kPreferOrigin * best.radius) {
     s.radius = atOrigin;
-    msg << ": kept the origin (within " << (1.0 - kPreferOrigin) * 100 << "% of the best)";
+    if (atOrigin >= best.radius) {
+      msg << ": kept the origin (no larger sphere found)";
+    } else {
+      msg << ": kept the origin (within " << (1.0 - kPreferOrigin) * 100 << "% of the best)";
+    }
   } else {
     s.radius = best.radius;
     s.offset = best.centre;
