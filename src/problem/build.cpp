@@ -8,6 +8,7 @@
 #include <ompl/base/spaces/SE3StateSpace.h>
 
 #include "auto_levels.h"
+#include "build_geometry.h"
 #include "level_robot.h"
 #include "qmp/collision/geometry.h"
 #include "qmp/collision/robot_geometry.h"
@@ -33,8 +34,6 @@ namespace {
 /// resolution, so that a mesh with a zero-thickness sliver cannot make the
 /// motion checks take forever.
 constexpr double kMinResolution = 0.002;
-constexpr double kCertificateResolution = 0.002;
-
 std::string fileOf(const ProblemSpec& spec) {
   return std::filesystem::path(spec.sourcePath).filename().string();
 }
@@ -68,8 +67,10 @@ robot::PackagePath packagePath(const ProblemSpec& spec, const BuildOptions& opti
   return p;
 }
 
-/// The robot of an OMPL.app .cfg: one rigid link with the robot mesh.
-robot::Model rigidMeshModel(const ProblemSpec& spec) {
+/// The robot of an OMPL.app .cfg: one rigid link with the robot mesh,
+/// moved as OMPL.app moves it (RigidBodyGeometry's robot shift): the mean
+/// of its vertices at the body origin (in the plane: x and y only).
+robot::Model rigidMeshModel(const ProblemSpec& spec, std::vector<std::string>& notices) {
   robot::Model m;
   m.name = std::filesystem::path(spec.robotMesh).stem().string();
   m.sourcePath = spec.robotMesh;
@@ -79,6 +80,18 @@ robot::Model rigidMeshModel(const ProblemSpec& spec) {
   robot::Geometry g;
   g.kind = robot::Geometry::Kind::Mesh;
   g.meshPath = spec.robotMesh;
+  // The mesh is loaded as stored; its link frame turns COLLADA's up axis
+  // (so that a viewer drawing the link sees what the checker sees).
+  Eigen::Vector3d centre = collision::omplAppRobotCenter(spec.robotMesh);
+  if (spec.is2d) centre.z() = 0.0;
+  g.origin.linear() = collision::upAxisRotation(spec.robotMesh);
+  g.origin.translation() = -centre;
+  if (centre.norm() > 0.0) {
+    std::ostringstream note;
+    note << "robot mesh centred as OMPL.app centres it: its vertex mean (" << centre.x() << ", "
+         << centre.y() << ", " << centre.z() << ") is the body origin";
+    notices.push_back(note.str());
+  }
   link.collision.push_back(g);
   link.visual.push_back(g);
   m.links.push_back(link);
@@ -271,16 +284,24 @@ Problem buildProblem(const ProblemSpec& spec, const BuildOptions& options) {
   const std::string robotFile = spec.fromCfg ? spec.robotMesh : spec.robot.urdf;
   auto model = inField(spec, robotField, robotFile, [&] {
     return std::make_shared<const robot::Model>(
-        spec.fromCfg ? rigidMeshModel(spec)
+        spec.fromCfg ? rigidMeshModel(spec, problem.notices)
                      : robot::loadUrdf(spec.robot.urdf, packages, spec.robot.base));
   });
   for (const auto& w : model->warnings) problem.notices.push_back(w);
+  // .cfg meshes are read as OMPL.app reads them (COLLADA's up axis
+  // honoured: the world's by the loader, the robot's by its link frame);
+  // meshes named by a URDF keep the ROS convention (mesh.h).
   auto meshes = std::make_shared<collision::MeshCache>();
   collision::ShapeFactory factory(meshes);
   auto geometry = inField(spec, robotField, robotFile, [&] {
     return std::make_shared<const collision::RobotGeometry>(*model, factory);
   });
-  auto world = buildWorld(spec, packages, meshes);
+  auto worldMeshes = meshes;
+  if (spec.fromCfg) {
+    worldMeshes = std::make_shared<collision::MeshCache>(
+        collision::MeshLoadOptions{collision::MeshLoadOptions::UpAxis::Honour});
+  }
+  auto world = buildWorld(spec, packages, worldMeshes);
 
   collision::RobotCollisionChecker::LinkPairs disabled;
   if (!spec.robot.srdf.empty()) {
@@ -369,24 +390,32 @@ Problem buildProblem(const ProblemSpec& spec, const BuildOptions& options) {
              "the sphere must be centred at the base origin, on the root link '" + root +
                  "' (the quotient map keeps only the base position)");
       }
-      const double inscribed = detail::inscribedRadius(*model, *geometry);
+      // The sphere is centred at a point of the root link (its offset); the
+      // level's state is that point's position (spaces::BodyPointSpace).
+      const double inscribed = detail::inscribedRadius(*model, *geometry, level.offset);
       double radius = level.radius.value_or(inscribed);
       if (radius <= 0.0) {
         fail(spec, field,
-             "the root link's geometry does not contain its origin, so no sphere "
+             "the root link's geometry does not contain the sphere's centre, so no sphere "
              "fits; give sphere.radius");
       }
-      if (level.offset.norm() > 0.0) {
-        fail(spec, field + ".offset",
-             "the sphere must be centred at the base origin, which is what the quotient map "
-             "keeps (SE3 -> R3 drops the rotation)");
+      if (spec.robot.base == robot::BaseType::Planar && level.offset.z() != 0.0) {
+        fail(spec, field + ".disk.offset",
+             "a disk's centre must have z = 0: the disk moves in the plane of the base");
       }
+      r.layout.bodyPoint = level.offset;
       const double d = level.delta.value_or(delta);
       r.sphereRadius = radius * d;
       r.thinnest = 2.0 * r.sphereRadius;
       std::ostringstream desc;
-      desc << "sphere r=" << r.sphereRadius << " m (" << radius << " m x delta " << d
-           << ") at the origin of link '" << model->links[0].name << "'";
+      desc << "sphere r=" << r.sphereRadius << " m (" << radius << " m x delta " << d << ") at ";
+      if (level.offset.isZero(0.0)) {
+        desc << "the origin";
+      } else {
+        desc << "(" << level.offset.x() << ", " << level.offset.y() << ", " << level.offset.z()
+             << ")";
+      }
+      desc << " of link '" << model->links[0].name << "'";
       r.description = desc.str();
       continue;
     }
@@ -426,6 +455,8 @@ Problem buildProblem(const ProblemSpec& spec, const BuildOptions& options) {
 
   Eigen::Vector3d lower, upper;
   baseBounds(spec, *world, robotRadius, lower, upper);
+  detail::noteWorldOutsideBounds(
+      *world, lower, upper, spec.robot.base == robot::BaseType::Planar ? 2 : 3, problem.notices);
 
   // Spaces, checkers and motion validators.
   const double worldThinnest = world->thinnestPart();
@@ -532,11 +563,9 @@ Problem buildProblem(const ProblemSpec& spec, const BuildOptions& options) {
 
   problem.epsilon = spec.robot.base == robot::BaseType::Fixed ? 0.1 : 0.01;
 
-  // Certification at 2 mm (metric problems) on a checker of its own.
+  // Certification on a checker of its own, at a step from the geometry.
   auto fine = std::make_shared<ob::SpaceInformation>(fullSi->getStateSpace());
-  const double certRes = spec.fromCfg
-                             ? problem.levels.back().resolution / 10.0
-                             : std::min(kCertificateResolution, problem.levels.back().resolution);
+  const double certRes = detail::certificationStep(*world, robots.back(), problem.notices);
   detail::wireLevel(fine, robots.back(), certRes);
   problem.certify = makeCertifier(fine);
   problem.certificateSi = fine;
