@@ -17,6 +17,11 @@ if(QMP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+option(QMP_TSAN "Build with -fsanitize=thread (.ci/run builds the thread tests so)" OFF)
+if(QMP_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
 
 include(cmake/Dependencies.cmake)
 

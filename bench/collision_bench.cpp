@@ -15,8 +15,13 @@
 //   QMP during solve) are timed apart: `with_cert` adds them.
 //   `in_isValid_min` subtracts the clock reads' own cost from every call.
 //
-// Both read their robots from ../shared/assets and are skipped, with a
-// message, when those are missing.
+// BM_ValidityChecks/double-l and BM_MotionChecks/double-l: the same on
+//   examples/double_l.yaml's full level (boxes only, so the fixed cost of a
+//   check shows), and DisplacementMotionValidator::checkMotion from each
+//   drawn state 5 % of the way towards the next one (items: motions).
+//
+// The Baxter and Panda runs read their robots from ../shared/assets and are
+// skipped, with a message, when those are missing.
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -91,12 +96,18 @@ struct Sampled {
   std::size_t worldTriangles{0}, robotTriangles{0};
 };
 
+/// The problem file of a benchmark's robot.
+std::string problemFile(const std::string& robot) {
+  if (robot == "double-l") return kSource + "/examples/double_l.yaml";
+  return kSource + "/bench/collision_" + robot + ".yaml";
+}
+
 const Sampled& sampled(const std::string& robot) {
   static std::map<std::string, std::unique_ptr<Sampled>> cache;
   auto& entry = cache[robot];
   if (!entry) {
     entry = std::make_unique<Sampled>();
-    entry->problem = load(kSource + "/bench/collision_" + robot + ".yaml");
+    entry->problem = load(problemFile(robot));
     const ob::SpaceInformationPtr& si = entry->problem.full();
     const ob::StateSamplerPtr sampler = si->allocStateSampler();
     for (std::size_t i = 0; i < kStates; ++i) {
@@ -110,7 +121,7 @@ const Sampled& sampled(const std::string& robot) {
 }
 
 void BM_ValidityChecks(benchmark::State& state, const std::string& robot) {
-  if (const std::string why = missingAssets(robot); !why.empty()) {
+  if (const std::string why = robot == "double-l" ? "" : missingAssets(robot); !why.empty()) {
     state.SkipWithError(why.c_str());
     return;
   }
@@ -128,6 +139,27 @@ void BM_ValidityChecks(benchmark::State& state, const std::string& robot) {
   state.counters["world_tris"] = static_cast<double>(s.worldTriangles);
   state.counters["robot_tris"] = static_cast<double>(s.robotTriangles);
   state.counters["links"] = static_cast<double>(s.problem.scene->model->links.size());
+}
+
+void BM_MotionChecks(benchmark::State& state, const std::string& robot) {
+  const Sampled& s = sampled(robot);
+  const ob::SpaceInformation& si = *s.problem.full();
+  std::vector<qmp::spaces::OwnedState> ends;
+  for (std::size_t i = 0; i < s.states.size(); ++i) {
+    ends.emplace_back(si.getStateSpace());
+    si.getStateSpace()->interpolate(s.states[i].get(), s.states[(i + 1) % s.states.size()].get(),
+                                    0.05, ends.back().get());
+  }
+  const ob::MotionValidator& mv = *si.getMotionValidator();
+  std::size_t i = 0, valid = 0;
+  for (auto _ : state) {
+    const bool ok = mv.checkMotion(s.states[i].get(), ends[i].get());
+    benchmark::DoNotOptimize(ok);
+    valid += ok ? 1 : 0;
+    if (++i == s.states.size()) i = 0;
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+  state.counters["valid"] = static_cast<double>(valid) / static_cast<double>(state.iterations());
 }
 
 /// Time and calls inside one or more wrapped checkers. Atomic, because
@@ -237,6 +269,8 @@ int main(int argc, char** argv) {
       std::cerr << "qmp_collision_bench: " << robot << ": " << why << '\n';
     benchmark::RegisterBenchmark(("BM_ValidityChecks/" + robot).c_str(), BM_ValidityChecks, robot);
   }
+  benchmark::RegisterBenchmark("BM_ValidityChecks/double-l", BM_ValidityChecks, "double-l");
+  benchmark::RegisterBenchmark("BM_MotionChecks/double-l", BM_MotionChecks, "double-l");
   benchmark::RegisterBenchmark("BM_BaxterPlanningShare", BM_BaxterPlanningShare)
       ->DenseRange(1, 5)
       ->Iterations(1)

@@ -28,3 +28,7 @@ qmp_layer_tests(cli DEPS qmp)
 if(TARGET qmp_cli_tests)
   add_dependencies(qmp_cli_tests qmp_cli)
 endif()
+
+# Tests that call the checkers from several threads (also a layer's worth of
+# its own, so that the ThreadSanitizer build of .ci/run builds only this).
+qmp_layer_tests(threads DEPS qmp_problem)

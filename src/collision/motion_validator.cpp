@@ -2,11 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <sstream>
 
 #include "qmp/error.h"
-#include "qmp/spaces/owned_state.h"
 
 namespace qmp::collision {
 
@@ -23,7 +21,15 @@ unsigned ceilPowerOfTwo(unsigned n) {
 
 DisplacementMotionValidator::DisplacementMotionValidator(const ompl::base::SpaceInformationPtr& si,
                                                          DisplacementBound bound, double resolution)
-    : ompl::base::MotionValidator(si), bound_(std::move(bound)), resolution_(resolution) {
+    : ompl::base::MotionValidator(si),
+      bound_(std::move(bound)),
+      resolution_(resolution),
+      scratch_([space = si->getStateSpace()] {
+        Scratch s;
+        s.space = space;
+        s.state = spaces::OwnedState(*space);
+        return s;
+      }) {
   if (!(resolution > 0.0) || !std::isfinite(resolution)) {
     std::ostringstream msg;
     msg << "motion validator: resolution must be a positive number of metres, got " << resolution;
@@ -35,64 +41,66 @@ DisplacementMotionValidator::DisplacementMotionValidator(const ompl::base::Space
 unsigned DisplacementMotionValidator::steps(const ompl::base::State* s1,
                                             const ompl::base::State* s2) const {
   const double d = bound_(s1, s2);
-  if (!(d > 0.0)) return 1;  // also catches NaN: check the end state only
-  const double n = std::ceil(d / resolution_);
-  // A motion so long that it needs more steps than fit is clamped; the
-  // planners never propose one (their range is a fraction of the space).
-  constexpr double kMaxSteps = static_cast<double>(std::numeric_limits<unsigned>::max() / 4);
-  return static_cast<unsigned>(std::min(std::max(n, 1.0), kMaxSteps));
+  if (!(d > 0.0)) return 1;                     // also catches NaN: check the end state only
+  const double n = std::ceil(d / resolution_);  // may be +inf
+  constexpr double kOver = static_cast<double>(kMaxChecksPerMotion) + 1.0;
+  return static_cast<unsigned>(std::min(std::max(n, 1.0), kOver));
 }
 
-// One scratch state is allocated per call (and only when the motion has
-// intermediate states), not kept as a mutable member: OMPL requires motion
-// validators to be thread safe (parallel planners share one), and the one
-// allocation costs little next to n collision checks. The valid_/invalid_
-// counters are updated without synchronisation, exactly as OMPL's own
-// DiscreteMotionValidator does.
+// OMPL's own validators increment valid_ and invalid_ without
+// synchronisation; here the increments are atomic (GCC and Clang builtins,
+// which ThreadSanitizer understands), so parallel planners race on nothing.
+void DisplacementMotionValidator::count(bool valid) const {
+  __atomic_fetch_add(valid ? &valid_ : &invalid_, 1u, __ATOMIC_RELAXED);
+}
+
 bool DisplacementMotionValidator::checkMotion(const ompl::base::State* s1,
                                               const ompl::base::State* s2) const {
-  if (!si_->isValid(s2)) {
-    ++invalid_;
+  const unsigned n = steps(s1, s2);
+  if (n > kMaxChecksPerMotion || !si_->isValid(s2)) {
+    count(false);
     return false;
   }
-  const unsigned n = steps(s1, s2);
   bool result = true;
   if (n > 1) {
-    const ompl::base::StateSpacePtr& space = si_->getStateSpace();
-    spaces::OwnedState scratch(*space);
+    const ompl::base::StateSpace& space = *si_->getStateSpace();
+    ompl::base::State* scratch = scratch_.local().state.get();
     // Bisection order without a queue: the odd multiples of each stride, from
     // the coarsest stride down, visit every index 1..n-1 exactly once and test
     // far-apart states first, where an obstacle is most likely found early.
     for (unsigned stride = ceilPowerOfTwo(n) / 2; stride >= 1 && result; stride /= 2) {
       for (unsigned i = stride; i < n; i += 2 * stride) {
-        space->interpolate(s1, s2, static_cast<double>(i) / n, scratch.get());
-        if (!si_->isValid(scratch.get())) {
+        space.interpolate(s1, s2, static_cast<double>(i) / n, scratch);
+        if (!si_->isValid(scratch)) {
           result = false;
           break;
         }
       }
     }
   }
-  if (result)
-    ++valid_;
-  else
-    ++invalid_;
+  count(result);
   return result;
 }
 
 bool DisplacementMotionValidator::checkMotion(
     const ompl::base::State* s1, const ompl::base::State* s2,
     std::pair<ompl::base::State*, double>& lastValid) const {
-  const ompl::base::StateSpacePtr& space = si_->getStateSpace();
+  const ompl::base::StateSpace& space = *si_->getStateSpace();
   const unsigned n = steps(s1, s2);
+  const bool over = n > kMaxChecksPerMotion;
+  // Over the cap, the steps keep their spacing (one resolution of
+  // displacement), so the states checked are the first kMaxChecksPerMotion.
+  const double denominator = over ? std::ceil(bound_(s1, s2) / resolution_) : n;
+  // (A denominator of +inf, from an absurd bound, leaves s1 as the answer.)
+  const unsigned last = !over ? n : std::isfinite(denominator) ? kMaxChecksPerMotion + 1 : 1;
   // The last valid state is defined in forward order, so scan forward.
-  bool result = true;
-  unsigned firstInvalid = n;  // index of the first invalid state, n = s2
-  if (n > 1) {
-    spaces::OwnedState scratch(*space);
-    for (unsigned i = 1; i < n; ++i) {
-      space->interpolate(s1, s2, static_cast<double>(i) / n, scratch.get());
-      if (!si_->isValid(scratch.get())) {
+  bool result = !over;
+  unsigned firstInvalid = last;  // index of the first invalid state (n: s2)
+  if (last > 1) {
+    ompl::base::State* scratch = scratch_.local().state.get();
+    for (unsigned i = 1; i < last; ++i) {
+      space.interpolate(s1, s2, static_cast<double>(i) / denominator, scratch);
+      if (!si_->isValid(scratch)) {
         result = false;
         firstInvalid = i;
         break;
@@ -101,12 +109,10 @@ bool DisplacementMotionValidator::checkMotion(
   }
   if (result && !si_->isValid(s2)) result = false;  // firstInvalid stays n
   if (!result) {
-    lastValid.second = static_cast<double>(firstInvalid - 1) / n;
-    if (lastValid.first != nullptr) space->interpolate(s1, s2, lastValid.second, lastValid.first);
-    ++invalid_;
-  } else {
-    ++valid_;
+    lastValid.second = static_cast<double>(firstInvalid - 1) / denominator;
+    if (lastValid.first != nullptr) space.interpolate(s1, s2, lastValid.second, lastValid.first);
   }
+  count(result);
   return result;
 }
 

@@ -60,7 +60,9 @@ RobotCollisionChecker::RobotCollisionChecker(std::shared_ptr<const robot::Model>
       geometry_(std::move(geometry)),
       world_(world ? std::move(world) : std::make_shared<const World>()),
       active_(std::move(activeLinks)),
-      data_(*model_) {
+      scratch_([model = model_, shapes = geometry_] {
+        return Scratch(*model, shapes->shapes().size());
+      }) {
   const std::size_t nLinks = model_->links.size();
   if (active_.empty()) active_.assign(nLinks, true);
   if (active_.size() != nLinks || geometry_->linkCount() != nLinks) {
@@ -76,8 +78,6 @@ RobotCollisionChecker::RobotCollisionChecker(std::shared_ptr<const robot::Model>
   std::vector<int> shapeLinks;
   for (const int i : activeShapes_) shapeLinks.push_back(shapes[static_cast<std::size_t>(i)].link);
   posedLinks_ = robot::withAncestors(*model_, shapeLinks);
-  shapePose_.assign(geometry_->shapes().size(), Eigen::Isometry3d::Identity());
-  shapeBox_.assign(geometry_->shapes().size(), Aabb());
 
   if (!selfCollision) return;
   std::set<std::pair<int, int>> excluded;
@@ -116,49 +116,71 @@ RobotCollisionChecker::RobotCollisionChecker(std::shared_ptr<const robot::Model>
   }
 }
 
-void RobotCollisionChecker::placeShapes(const Eigen::Isometry3d& base, const double* q) const {
-  robot::forwardKinematics(*model_, data_, base, q, posedLinks_);
+RobotCollisionChecker::Scratch::Scratch(const robot::Model& model, std::size_t shapeCount)
+    : data(model), shapePose(shapeCount, Eigen::Isometry3d::Identity()), shapeBox(shapeCount) {}
+
+RobotCollisionChecker::Scratch RobotCollisionChecker::makeScratch() const {
+  return Scratch(*model_, geometry_->shapes().size());
+}
+
+void RobotCollisionChecker::placeShapes(const Eigen::Isometry3d& base, const double* q,
+                                        Scratch& scratch) const {
+  robot::forwardKinematics(*model_, scratch.data, base, q, posedLinks_);
   const std::vector<LinkShape>& shapes = geometry_->shapes();
   for (const int i : activeShapes_) {
     const auto si = static_cast<std::size_t>(i);
     const LinkShape& s = shapes[si];
-    shapePose_[si] = data_.linkPose[static_cast<std::size_t>(s.link)] * s.origin;
-    shapeBox_[si] = worldAabb(s.shape, shapePose_[si]);
+    scratch.shapePose[si] = scratch.data.linkPose[static_cast<std::size_t>(s.link)] * s.origin;
+    scratch.shapeBox[si] = worldAabb(s.shape, scratch.shapePose[si]);
   }
 }
 
-bool RobotCollisionChecker::shapesTouch(std::size_t a, std::size_t b) const {
+bool RobotCollisionChecker::shapesTouch(std::size_t a, std::size_t b,
+                                        const Scratch& scratch) const {
   const std::vector<LinkShape>& shapes = geometry_->shapes();
-  return shapeBox_[a].overlaps(shapeBox_[b]) &&
-         intersects(shapes[a].shape, shapePose_[a], shapes[b].shape, shapePose_[b]);
+  return scratch.shapeBox[a].overlaps(scratch.shapeBox[b]) &&
+         intersects(shapes[a].shape, scratch.shapePose[a], shapes[b].shape, scratch.shapePose[b]);
 }
 
 bool RobotCollisionChecker::isFree(const Eigen::Isometry3d& base, const double* q) const {
-  placeShapes(base, q);
+  return isFree(base, q, scratch_.local());
+}
+
+bool RobotCollisionChecker::isFree(const Eigen::Isometry3d& base, const double* q,
+                                   Scratch& scratch) const {
+  placeShapes(base, q, scratch);
   const std::vector<LinkShape>& shapes = geometry_->shapes();
   if (!world_->empty()) {
     for (const int i : activeShapes_) {
       const auto si = static_cast<std::size_t>(i);
-      if (world_->firstContact(shapes[si].shape, shapePose_[si], shapeBox_[si]) >= 0) return false;
+      if (world_->firstContact(shapes[si].shape, scratch.shapePose[si], scratch.shapeBox[si]) >= 0)
+        return false;
     }
   }
   for (const auto& [a, b] : selfShapePairs_) {
-    if (shapesTouch(static_cast<std::size_t>(a), static_cast<std::size_t>(b))) return false;
+    if (shapesTouch(static_cast<std::size_t>(a), static_cast<std::size_t>(b), scratch))
+      return false;
   }
   return true;
 }
 
 std::vector<Contact> RobotCollisionChecker::contacts(const Eigen::Isometry3d& base,
                                                      const double* q) const {
-  placeShapes(base, q);
+  return contacts(base, q, scratch_.local());
+}
+
+std::vector<Contact> RobotCollisionChecker::contacts(const Eigen::Isometry3d& base, const double* q,
+                                                     Scratch& scratch) const {
+  placeShapes(base, q, scratch);
   const std::vector<LinkShape>& shapes = geometry_->shapes();
   std::set<std::pair<int, int>> seenObstacle, seenLink;
   std::vector<Contact> out;
   for (const int i : activeShapes_) {
     const auto si = static_cast<std::size_t>(i);
-    hits_.clear();
-    world_->allContacts(shapes[si].shape, shapePose_[si], shapeBox_[si], hits_);
-    for (const int o : hits_) {
+    scratch.hits.clear();
+    world_->allContacts(shapes[si].shape, scratch.shapePose[si], scratch.shapeBox[si],
+                        scratch.hits);
+    for (const int o : scratch.hits) {
       if (!seenObstacle.insert({shapes[si].link, o}).second) continue;
       out.push_back({model_->links[static_cast<std::size_t>(shapes[si].link)].name,
                      world_->obstacles()[static_cast<std::size_t>(o)].name,
@@ -169,7 +191,7 @@ std::vector<Contact> RobotCollisionChecker::contacts(const Eigen::Isometry3d& ba
     const auto sa = static_cast<std::size_t>(a);
     const auto sb = static_cast<std::size_t>(b);
     const std::pair<int, int> links{shapes[sa].link, shapes[sb].link};
-    if (seenLink.count(links) || !shapesTouch(sa, sb)) continue;
+    if (seenLink.count(links) || !shapesTouch(sa, sb, scratch)) continue;
     seenLink.insert(links);
     out.push_back({model_->links[static_cast<std::size_t>(links.first)].name,
                    model_->links[static_cast<std::size_t>(links.second)].name,

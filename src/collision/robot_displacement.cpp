@@ -170,12 +170,27 @@ double maxDisplacement(const RobotReach& reach, double baseTranslation, double b
   return d;
 }
 
+namespace {
+
+// The shortest-arc angle between two rotations, robust near 0 and pi
+// (unlike acos(w)).
+double rotationAngle(const Eigen::Isometry3d& base1, const Eigen::Isometry3d& base2) {
+  const Eigen::Quaterniond dr(base1.linear().transpose() * base2.linear());
+  return 2.0 * std::atan2(dr.vec().norm(), std::abs(dr.w()));
+}
+
+}  // namespace
+
+double baseDisplacement(const RobotReach& reach, const Eigen::Isometry3d& base1,
+                        const Eigen::Isometry3d& base2) {
+  return (base2.translation() - base1.translation()).norm() +
+         reach.baseRadius * rotationAngle(base1, base2);
+}
+
 double maxDisplacement(const RobotReach& reach, const Eigen::Isometry3d& base1, const double* q1,
                        const Eigen::Isometry3d& base2, const double* q2) {
-  const Eigen::Quaterniond dr(base1.linear().transpose() * base2.linear());
-  // The shortest-arc angle, robust near 0 and pi (unlike acos(w)).
-  const double angle = 2.0 * std::atan2(dr.vec().norm(), std::abs(dr.w()));
-  return maxDisplacement(reach, (base2.translation() - base1.translation()).norm(), angle, q1, q2);
+  return maxDisplacement(reach, (base2.translation() - base1.translation()).norm(),
+                         rotationAngle(base1, base2), q1, q2);
 }
 
 }  // namespace qmp::collision

@@ -20,6 +20,7 @@
 #include "qmp/robot/subset.h"
 #include "qmp/robot/urdf.h"
 #include "qmp/spaces/quotient_space.h"
+#include "validate_limits.h"
 
 namespace qmp::problem {
 namespace ob = ompl::base;
@@ -425,6 +426,7 @@ Problem buildProblem(const ProblemSpec& spec, const BuildOptions& options) {
 
   Eigen::Vector3d lower, upper;
   baseBounds(spec, *world, robotRadius, lower, upper);
+  detail::checkBaseBounds(spec, lower, upper);
 
   // Spaces, checkers and motion validators.
   const double worldThinnest = world->thinnestPart();
@@ -444,10 +446,11 @@ Problem buildProblem(const ProblemSpec& spec, const BuildOptions& options) {
     auto si = std::make_shared<ob::SpaceInformation>(space);
     const double resolution = spec.planner.motionResolution.value_or(
         std::max(kMinResolution, std::min(robots[k].thinnest, worldThinnest)));
-    detail::wireLevel(si, robots[k], resolution);
     Level level;
-    level.si = si;
     level.name = levels[k].name.empty() ? "level" + std::to_string(k + 1) : levels[k].name;
+    detail::checkMotionLimits(spec, k, level.name, robots[k], m, lower, upper, resolution);
+    detail::wireLevel(si, robots[k], resolution);
+    level.si = si;
     level.description = robots[k].description;
     level.resolution = resolution;
     level.kind = levelKind(levels[k].kind, robots[k].layout.base);

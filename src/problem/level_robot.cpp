@@ -1,6 +1,7 @@
 #include "level_robot.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -22,6 +23,14 @@ const double* jointPart(const LevelLayout& layout, const ob::State* s) {
   return r->as<ob::RealVectorStateSpace::StateType>()->values;
 }
 
+// The level's coordinates of its dofs (R^m part), or null for none.
+const double* levelDofValues(const LevelLayout& layout, const ob::State* s) {
+  if (!layout.hasJoints()) return nullptr;
+  return layout.base == LevelLayout::Base::Fixed
+             ? s->as<ob::RealVectorStateSpace::StateType>()->values
+             : jointPart(layout, s);
+}
+
 /// The first n coordinates of the base box.
 ob::RealVectorBounds baseBounds(unsigned n, const Eigen::Vector3d& lower,
                                 const Eigen::Vector3d& upper) {
@@ -35,9 +44,8 @@ ob::RealVectorBounds baseBounds(unsigned n, const Eigen::Vector3d& lower,
 
 }  // namespace
 
-void toConfiguration(const LevelLayout& layout, const ob::State* s, Eigen::Isometry3d& base,
-                     double* q) {
-  base.setIdentity();
+Eigen::Isometry3d basePose(const LevelLayout& layout, const ob::State* s) {
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   const ob::State* b = basePart(layout, s);
   switch (layout.base) {
     case LevelLayout::Base::Fixed:
@@ -66,11 +74,15 @@ void toConfiguration(const LevelLayout& layout, const ob::State* s, Eigen::Isome
       break;
     }
   }
+  return base;
+}
+
+void toConfiguration(const LevelLayout& layout, const ob::State* s, Eigen::Isometry3d& base,
+                     double* q) {
+  base = basePose(layout, s);
   std::copy(layout.rest.begin(), layout.rest.end(), q);
-  if (!layout.hasJoints()) return;
-  const double* v = layout.base == LevelLayout::Base::Fixed
-                        ? s->as<ob::RealVectorStateSpace::StateType>()->values
-                        : jointPart(layout, s);
+  const double* v = levelDofValues(layout, s);
+  if (v == nullptr) return;
   for (std::size_t i = 0; i < layout.dofs.size(); ++i) q[layout.dofs[i]] = v[i];
 }
 
@@ -126,51 +138,61 @@ LevelValidityChecker::LevelValidityChecker(const ob::SpaceInformationPtr& si,
       layout_(robot.layout),
       sphereRadius_(robot.sphereRadius),
       world_(robot.world),
-      q_(std::max<std::size_t>(1, robot.layout.modelDofs), 0.0) {
-  if (robot.isSphere()) {
-    sphere_ = collision::makeSphere(robot.sphereRadius);
-  } else {
-    checker_ = std::make_unique<collision::RobotCollisionChecker>(*robot.checker);
-  }
+      checker_(robot.isSphere() ? nullptr : robot.checker),
+      scratch_([dofs = std::max<std::size_t>(1, robot.layout.modelDofs),
+                checker = robot.isSphere() ? nullptr : robot.checker] {
+        Scratch s;
+        s.base.setIdentity();
+        s.q.assign(dofs, 0.0);
+        if (checker)
+          s.poses =
+              std::make_unique<collision::RobotCollisionChecker::Scratch>(checker->makeScratch());
+        return s;
+      }) {
+  if (robot.isSphere()) sphere_ = collision::makeSphere(robot.sphereRadius);
 }
 
 bool LevelValidityChecker::isValid(const ob::State* state) const {
   if (!si_->satisfiesBounds(state)) return false;
-  toConfiguration(layout_, state, base_, q_.data());
-  if (sphereRadius_ > 0.0) return world_->firstContact(sphere_, base_) < 0;
-  return checker_->isFree(base_, q_.data());
+  Scratch& s = scratch_.local();
+  toConfiguration(layout_, state, s.base, s.q.data());
+  if (sphereRadius_ > 0.0) return world_->firstContact(sphere_, s.base) < 0;
+  return checker_->isFree(s.base, s.q.data(), *s.poses);
 }
 
 std::vector<collision::Contact> LevelValidityChecker::contacts(const ob::State* state) const {
-  toConfiguration(layout_, state, base_, q_.data());
+  Scratch& s = scratch_.local();
+  toConfiguration(layout_, state, s.base, s.q.data());
   if (sphereRadius_ > 0.0) {
     std::vector<collision::Contact> out;
-    const int hit = world_->firstContact(sphere_, base_);
+    const int hit = world_->firstContact(sphere_, s.base);
     if (hit >= 0) out.push_back({"sphere", world_->obstacles()[hit].name});
     return out;
   }
-  return checker_->contacts(base_, q_.data());
+  return checker_->contacts(s.base, s.q.data(), *s.poses);
 }
 
 collision::DisplacementBound makeDisplacementBound(const LevelRobot& robot) {
-  struct Scratch {
+  // Only the level's own dofs differ between two states (the rest are the
+  // same fixed values), so D sums over those; it equals maxDisplacement of
+  // the two full configurations.
+  struct Bound {
     LevelLayout layout;
     collision::RobotReach reach;
     bool sphere;
-    Eigen::Isometry3d b1, b2;
-    std::vector<double> q1, q2;
   };
-  auto s = std::make_shared<Scratch>();
-  s->layout = robot.layout;
-  s->reach = robot.reach;
-  s->sphere = robot.isSphere();
-  s->q1.assign(std::max<std::size_t>(1, robot.layout.modelDofs), 0.0);
-  s->q2 = s->q1;
-  return [s](const ob::State* a, const ob::State* b) {
-    toConfiguration(s->layout, a, s->b1, s->q1.data());
-    toConfiguration(s->layout, b, s->b2, s->q2.data());
-    if (s->sphere) return (s->b1.translation() - s->b2.translation()).norm();
-    return collision::maxDisplacement(s->reach, s->b1, s->q1.data(), s->b2, s->q2.data());
+  auto c = std::make_shared<const Bound>(Bound{robot.layout, robot.reach, robot.isSphere()});
+  return [c](const ob::State* a, const ob::State* b) {
+    const Eigen::Isometry3d b1 = basePose(c->layout, a);
+    const Eigen::Isometry3d b2 = basePose(c->layout, b);
+    if (c->sphere) return (b1.translation() - b2.translation()).norm();
+    double d = collision::baseDisplacement(c->reach, b1, b2);
+    const double* v1 = levelDofValues(c->layout, a);
+    const double* v2 = levelDofValues(c->layout, b);
+    for (std::size_t i = 0; v1 != nullptr && i < c->layout.dofs.size(); ++i) {
+      d += c->reach.dofReach[static_cast<std::size_t>(c->layout.dofs[i])] * std::abs(v2[i] - v1[i]);
+    }
+    return d;
   };
 }
 

@@ -13,6 +13,7 @@
 #include <Eigen/Geometry>
 
 #include "qmp/collision/motion_validator.h"
+#include "qmp/collision/per_thread.h"
 #include "qmp/collision/robot_checker.h"
 #include "qmp/collision/robot_displacement.h"
 #include "qmp/collision/world.h"
@@ -31,6 +32,9 @@ struct LevelLayout {
   bool hasJoints() const { return !dofs.empty(); }
   bool compound() const { return (base == Base::SE2 || base == Base::SE3) && hasJoints(); }
 };
+
+/// The base pose of state `s` (identity for a fixed base).
+Eigen::Isometry3d basePose(const LevelLayout& layout, const ompl::base::State* s);
 
 /// Writes the base pose and q (size layout.modelDofs) of state `s`.
 void toConfiguration(const LevelLayout& layout, const ompl::base::State* s, Eigen::Isometry3d& base,
@@ -55,9 +59,10 @@ struct LevelRobot {
   bool isSphere() const { return sphereRadius > 0.0; }
 };
 
-/// Bounds + collision of one level. Reentrant in the sense of the
-/// developers' guide: it copies the collision checker, so it owns its
-/// robot::Data and scratch, and shares only const model/geometry/world.
+/// Bounds + collision of one level. Safe to call from several threads at
+/// once (OMPL's parallel planners share one checker): it shares the const
+/// collision checker, model, geometry and world, and keeps the
+/// configuration and the checker's poses in a per-thread scratch.
 class LevelValidityChecker : public ompl::base::StateValidityChecker {
  public:
   LevelValidityChecker(const ompl::base::SpaceInformationPtr& si, const LevelRobot& robot);
@@ -70,13 +75,18 @@ class LevelValidityChecker : public ompl::base::StateValidityChecker {
   double sphereRadius_;
   std::shared_ptr<const collision::World> world_;
   collision::Shape sphere_;
-  std::unique_ptr<collision::RobotCollisionChecker> checker_;
-  mutable Eigen::Isometry3d base_;
-  mutable std::vector<double> q_;
+  std::shared_ptr<const collision::RobotCollisionChecker> checker_;
+  struct Scratch {
+    Eigen::Isometry3d base;
+    std::vector<double> q;
+    std::unique_ptr<collision::RobotCollisionChecker::Scratch> poses;  ///< robot levels only
+  };
+  collision::PerThread<Scratch> scratch_;
 };
 
-/// The displacement bound of a level (see robot_displacement.h); it owns
-/// its scratch configurations.
+/// The displacement bound of a level (see robot_displacement.h). It reads
+/// both states in place and keeps no scratch, so it is safe to call from
+/// several threads at once.
 collision::DisplacementBound makeDisplacementBound(const LevelRobot& robot);
 
 /// Sets the checker and a DisplacementMotionValidator at `resolution`.

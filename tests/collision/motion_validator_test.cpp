@@ -140,3 +140,64 @@ TEST(DisplacementMotionValidator, RejectsANonPositiveResolution) {
 }
 
 }  // namespace
+
+namespace {
+
+/// A 100 m square with no obstacle whose checker counts its calls.
+ob::SpaceInformationPtr countingSquare(std::shared_ptr<std::size_t> calls) {
+  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+  space->setBounds(0.0, 100.0);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker([calls](const ob::State*) {
+    ++*calls;
+    return true;
+  });
+  return si;
+}
+
+}  // namespace
+
+TEST(DisplacementMotionValidator, AMotionOverTheCapIsRefusedWithoutCheckingIt) {
+  auto calls = std::make_shared<std::size_t>(0);
+  auto si = countingSquare(calls);
+  auto mv = validatorFor(si, 1e-9);  // 100 m would need 1e11 steps
+  ob::ScopedState<> a(si->getStateSpace()), b(si->getStateSpace());
+  setPoint(a, 0.0, 0.0);
+  setPoint(b, 100.0, 0.0);
+  EXPECT_EQ(mv->steps(a.get(), b.get()), DisplacementMotionValidator::kMaxChecksPerMotion + 1);
+  EXPECT_FALSE(mv->checkMotion(a.get(), b.get()));
+  EXPECT_EQ(*calls, 0u);
+  EXPECT_EQ(mv->getInvalidMotionCount(), 1u);
+}
+
+TEST(DisplacementMotionValidator, TheLastValidFormChecksTheFirstStepsUpToTheCap) {
+  auto calls = std::make_shared<std::size_t>(0);
+  auto si = countingSquare(calls);
+  const double resolution = 1e-5;  // 100 m: 1e7 steps, ten times the cap
+  auto mv = validatorFor(si, resolution);
+  ob::ScopedState<> a(si->getStateSpace()), b(si->getStateSpace()), last(si->getStateSpace());
+  setPoint(a, 0.0, 0.0);
+  setPoint(b, 100.0, 0.0);
+  std::pair<ob::State*, double> lastValid{last.get(), -1.0};
+  EXPECT_FALSE(mv->checkMotion(a.get(), b.get(), lastValid));
+  const double cap = DisplacementMotionValidator::kMaxChecksPerMotion;
+  EXPECT_EQ(*calls, DisplacementMotionValidator::kMaxChecksPerMotion);
+  EXPECT_NEAR(lastValid.second, cap / 1e7, 1e-12);
+  EXPECT_NEAR(x(last.get()), cap * resolution, 1e-6) << "one resolution apart, from the start";
+}
+
+TEST(DisplacementMotionValidator, AnInfiniteStepCountLeavesTheStartAsTheLastValidState) {
+  auto calls = std::make_shared<std::size_t>(0);
+  auto si = countingSquare(calls);
+  auto huge = [](const ob::State*, const ob::State*) { return 1e300; };
+  auto mv = std::make_shared<DisplacementMotionValidator>(si, huge, 1e-300);
+  si->setMotionValidator(mv);
+  si->setup();
+  ob::ScopedState<> a(si->getStateSpace()), b(si->getStateSpace());
+  setPoint(a, 1.0, 1.0);
+  setPoint(b, 2.0, 1.0);
+  std::pair<ob::State*, double> lastValid{nullptr, -1.0};
+  EXPECT_FALSE(mv->checkMotion(a.get(), b.get(), lastValid));
+  EXPECT_EQ(lastValid.second, 0.0);
+  EXPECT_EQ(*calls, 0u);
+}

@@ -8,6 +8,20 @@
 /// robot's thinnest part between two checked states, the robot cannot pass
 /// through an obstacle unseen; so the default resolution is derived from
 /// the geometry by whoever builds the level.
+///
+/// The cap: a motion that would need more than kMaxChecksPerMotion steps is
+/// too long to check at this resolution. checkMotion(s1, s2) reports it
+/// invalid at once, without checking (never calling an unchecked motion
+/// valid); the lastValid form checks its first kMaxChecksPerMotion steps and
+/// reports the last valid one. So no single call runs unbounded, whatever
+/// the states and the resolution. The problem layer rejects inputs whose
+/// longest motion within the bounds would need more, so at a problem's
+/// planning resolution the cap never changes an answer.
+///
+/// Threads: safe to call from several threads at once if the validity
+/// checker and the bound are. Each thread interpolates into a state of its
+/// own (PerThread, allocated on the thread's first call). The motion
+/// counters of ompl::base::MotionValidator are incremented atomically.
 #pragma once
 
 #include <functional>
@@ -16,14 +30,19 @@
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/SpaceInformation.h>
 
+#include "qmp/collision/per_thread.h"
+#include "qmp/spaces/owned_state.h"
+
 namespace qmp::collision {
 
 /// Upper bound on the displacement of any robot point between two states.
-using DisplacementBound =
-    std::function<double(const ompl::base::State*, const ompl::base::State*)>;
+using DisplacementBound = std::function<double(const ompl::base::State*, const ompl::base::State*)>;
 
 class DisplacementMotionValidator : public ompl::base::MotionValidator {
  public:
+  /// The most steps one motion is checked with (see the file comment).
+  static constexpr unsigned kMaxChecksPerMotion = 1'000'000;
+
   DisplacementMotionValidator(const ompl::base::SpaceInformationPtr& si, DisplacementBound bound,
                               double resolution);
 
@@ -32,12 +51,22 @@ class DisplacementMotionValidator : public ompl::base::MotionValidator {
                    std::pair<ompl::base::State*, double>& lastValid) const override;
 
   double resolution() const { return resolution_; }
-  /// Number of intermediate steps the check of s1 -> s2 uses.
+  /// Number of intermediate steps the check of s1 -> s2 needs: at least 1,
+  /// and kMaxChecksPerMotion + 1 for every motion over the cap.
   unsigned steps(const ompl::base::State* s1, const ompl::base::State* s2) const;
 
  private:
+  /// One interpolation state per thread; holds its space, so it may outlive
+  /// the validator (PerThread values live until their thread ends).
+  struct Scratch {
+    ompl::base::StateSpacePtr space;
+    spaces::OwnedState state;
+  };
+  void count(bool valid) const;
+
   DisplacementBound bound_;
   double resolution_;
+  PerThread<Scratch> scratch_;
 };
 
 }  // namespace qmp::collision

@@ -11,10 +11,11 @@
 /// either, since their shapes touch at the joint by design (for example
 /// Panda's hand, fixed to link 8 and link 7, against link 6).
 ///
-/// Threads: the model, geometry and world are shared const. A checker owns
-/// its scratch buffers (robot::Data, shape poses and AABBs), which its const
-/// queries overwrite, so one checker serves one thread; copy it for another
-/// (a copy shares the const parts and gets its own scratch).
+/// Threads: the model, geometry and world are shared const, and the queries
+/// are safe to call from several threads at once. Each query writes link
+/// and shape poses into a Scratch: either one the caller passes (made by
+/// makeScratch(), one per thread), or the calling thread's own (PerThread,
+/// built on a thread's first query, then reused without allocation).
 #pragma once
 
 #include <memory>
@@ -24,6 +25,7 @@
 
 #include <Eigen/Geometry>
 
+#include "qmp/collision/per_thread.h"
 #include "qmp/collision/robot_geometry.h"
 #include "qmp/collision/world.h"
 #include "qmp/robot/model.h"
@@ -70,9 +72,25 @@ class RobotCollisionChecker {
   /// model's dofs (model.dofCount() values).
   bool isFree(const Eigen::Isometry3d& base, const double* q) const;
 
+  /// Poses computed by a query: one per thread, never shared between
+  /// threads at once.
+  struct Scratch {
+    explicit Scratch(const robot::Model& model, std::size_t shapeCount);
+    robot::Data data;
+    std::vector<Eigen::Isometry3d> shapePose;
+    std::vector<Aabb> shapeBox;
+    std::vector<int> hits;
+  };
+  /// A Scratch sized for this checker.
+  Scratch makeScratch() const;
+  /// isFree with the caller's scratch (no thread-local lookup).
+  bool isFree(const Eigen::Isometry3d& base, const double* q, Scratch& scratch) const;
+
   /// Every touching pair (one entry per link pair or link-obstacle pair),
   /// obstacles first.
   std::vector<Contact> contacts(const Eigen::Isometry3d& base, const double* q) const;
+  std::vector<Contact> contacts(const Eigen::Isometry3d& base, const double* q,
+                                Scratch& scratch) const;
 
   const robot::Model& model() const { return *model_; }
   const std::shared_ptr<const robot::Model>& modelPtr() const { return model_; }
@@ -84,8 +102,8 @@ class RobotCollisionChecker {
   const std::vector<std::pair<int, int>>& selfPairs() const { return selfLinkPairs_; }
 
  private:
-  void placeShapes(const Eigen::Isometry3d& base, const double* q) const;
-  bool shapesTouch(std::size_t a, std::size_t b) const;
+  void placeShapes(const Eigen::Isometry3d& base, const double* q, Scratch& scratch) const;
+  bool shapesTouch(std::size_t a, std::size_t b, const Scratch& scratch) const;
 
   std::shared_ptr<const robot::Model> model_;
   std::shared_ptr<const RobotGeometry> geometry_;
@@ -96,11 +114,7 @@ class RobotCollisionChecker {
   std::vector<std::pair<int, int>> selfLinkPairs_;   ///< link indices
   std::vector<std::pair<int, int>> selfShapePairs_;  ///< shape indices
 
-  // Scratch written by the const queries (see the file comment).
-  mutable robot::Data data_;
-  mutable std::vector<Eigen::Isometry3d> shapePose_;
-  mutable std::vector<Aabb> shapeBox_;
-  mutable std::vector<int> hits_;
+  PerThread<Scratch> scratch_;  ///< for the queries without a Scratch argument
 };
 
 }  // namespace qmp::collision

@@ -63,6 +63,10 @@ RobotReach computeReach(const robot::Model& model, const RobotGeometry& geometry
 double maxDisplacement(const RobotReach& reach, double baseTranslation, double baseRotation,
                        const double* q1, const double* q2);
 
+/// The base part of D: ||dt_base|| + R_base * angle(dR_base).
+double baseDisplacement(const RobotReach& reach, const Eigen::Isometry3d& base1,
+                        const Eigen::Isometry3d& base2);
+
 /// D of the file comment between two (base pose, q) configurations.
 double maxDisplacement(const RobotReach& reach, const Eigen::Isometry3d& base1, const double* q1,
                        const Eigen::Isometry3d& base2, const double* q2);
