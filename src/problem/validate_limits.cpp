@@ -94,6 +94,13 @@ void checkMotionLimits(const ProblemSpec& spec, std::size_t index, const std::st
                        double resolution) {
   constexpr double kMax = collision::DisplacementMotionValidator::kMaxChecksPerMotion;
   const double longest = longestMotion(robot, model, lower, upper);
+  if (spec.planner.motionResolution && longest > 0.0 && resolution > longest) {
+    std::ostringstream msg;
+    msg << "level " << index + 1 << " (" << name << "): the motion resolution of " << resolution
+        << " m is longer than the level's longest motion within the bounds (" << longest
+        << " m), so no state between a motion's ends would ever be checked";
+    fail(spec, spec.fromCfg ? "motion resolution" : "planner.motion_resolution", msg.str());
+  }
   const double checks = longest / resolution;
   if (checks <= kMax) return;  // false for NaN: reported below
   std::string field = boundsField(spec);

@@ -12,6 +12,9 @@
 //   (1e6) checks at the level's motion resolution. The field named is
 //   planner.motion_resolution when it is given, else the bounds (or the
 //   robot's joint limits, when they make the motion long).
+// - A motion_resolution given in the file is at most that longest motion:
+//   a longer one would check no state between a motion's ends (and every
+//   path would fail the certificate's re-check).
 #pragma once
 
 #include <Eigen/Core>

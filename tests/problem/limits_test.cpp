@@ -74,13 +74,21 @@ TEST(ProblemLimits, HugeBoundsAreRefusedNamingTheBounds) {
 TEST(ProblemLimits, InfiniteBoundsAreRefused) {
   const std::string e =
       errorOf({{kBounds, "bounds: {min: [-.inf, -8, -4], max: [8, 8, 4]}"}}, "inf");
-  EXPECT_EQ(e.rfind("inf.yaml: robot.bounds", 0), 0u) << e;
+  // The reader refuses it first, with the line and column.
+  EXPECT_NE(e.find("inf.yaml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("robot.bounds.min[0]"), std::string::npos) << e;
 }
 
 TEST(ProblemLimits, ATinyMotionResolutionIsRefusedNamingIt) {
   expectOneLine(
       errorOf({{kPlanner, kPlanner + "  motion_resolution: 1e-9\n"}}, "tiny"),
       "tiny.yaml: planner.motion_resolution: ", "more than the 1e+06 one motion may take");
+}
+
+TEST(ProblemLimits, AResolutionLongerThanEveryMotionIsRefusedNamingIt) {
+  expectOneLine(errorOf({{kPlanner, kPlanner + "  motion_resolution: 1e9\n"}}, "coarse"),
+                "coarse.yaml: planner.motion_resolution: ",
+                "no state between a motion's ends would ever be checked");
 }
 
 TEST(ProblemLimits, BoundsTooLongForTheDerivedResolutionAreRefused) {
