@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include <fcl/geometry/bvh/BVH_model.h>
@@ -13,6 +14,7 @@
 #include <fcl/narrowphase/collision.h>
 
 #include "qmp/error.h"
+#include "ray_tree.h"
 
 namespace qmp::collision {
 namespace {
@@ -27,6 +29,9 @@ constexpr double kFlatFraction = 1e-9;
 // Relative to the bounding-box volume: below this the signed volume says
 // nothing about orientation (an open or inconsistently wound mesh).
 constexpr double kVolumeFraction = 1e-6;
+// Above this many triangles the rays go through a RayTree (the same
+// answers; a scan of every triangle per ray took 1.7 s on a million).
+constexpr std::size_t kScanTriangles = 4096;
 }  // namespace thickness
 
 std::array<Eigen::Vector3d, 8> boxCorners(const Eigen::Vector3d& sides,
@@ -70,24 +75,6 @@ double maxOverShape(const Shape& shape, const Eigen::Isometry3d& pose, F&& f) {
       break;
   }
   return best;
-}
-
-// Distance along the ray to the triangle, or infinity (Moller-Trumbore).
-double rayTriangle(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
-                   const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
-  const Eigen::Vector3d e1 = b - a;
-  const Eigen::Vector3d e2 = c - a;
-  const Eigen::Vector3d p = dir.cross(e2);
-  const double det = e1.dot(p);
-  if (std::abs(det) < 1e-300) return INFINITY;
-  const double inv = 1.0 / det;
-  const Eigen::Vector3d s = origin - a;
-  const double u = s.dot(p) * inv;
-  if (u < 0.0 || u > 1.0) return INFINITY;
-  const Eigen::Vector3d qv = s.cross(e1);
-  const double v = dir.dot(qv) * inv;
-  if (v < 0.0 || u + v > 1.0) return INFINITY;
-  return e2.dot(qv) * inv;
 }
 
 void checkPositive(double value, const std::string& owner, const char* what) {
@@ -189,6 +176,8 @@ double thinnestMeshPart(const TriangleMesh& mesh, double obbSmallestSide) {
 
   const std::size_t n = mesh.triangles.size();
   const std::size_t rays = std::min(n, thickness::kMaxRays);
+  std::unique_ptr<detail::RayTree> tree;
+  if (n > thickness::kScanTriangles) tree = std::make_unique<detail::RayTree>(mesh);
   std::vector<double> depths;
   depths.reserve(rays);
   for (std::size_t k = 0; k < rays; ++k) {
@@ -202,10 +191,15 @@ double thinnestMeshPart(const TriangleMesh& mesh, double obbSmallestSide) {
     for (const double side : {1.0, -1.0}) {
       if (side < 0.0 && orientation != 0.0) break;
       const Eigen::Vector3d dir = side * inward;
+      if (tree) {
+        nearest = std::min(nearest, tree->nearest(centroid, dir, eps, i));
+        continue;
+      }
       for (std::size_t j = 0; j < n; ++j) {
         if (j == i) continue;
         const Eigen::Vector3i& u = mesh.triangles[j];
-        const double d = rayTriangle(centroid, dir, corner(u, 0), corner(u, 1), corner(u, 2));
+        const double d =
+            detail::rayTriangle(centroid, dir, corner(u, 0), corner(u, 1), corner(u, 2));
         if (d > eps && d < nearest) nearest = d;
       }
     }

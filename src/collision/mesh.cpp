@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 #include <assimp/Importer.hpp>
 
+#include "mesh_weld.h"
 #include "qmp/error.h"
 
 namespace qmp::collision {
@@ -96,18 +97,22 @@ TriangleMesh loadMesh(const std::string& path, const Eigen::Vector3d& scale) {
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw InputError("mesh '" + path + "': no such file");
   }
+  detail::checkTriangleCount(path);
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   // No aiProcess_SortByPType: collect() drops points and lines itself, and
   // that step fails a file with no triangles ("No meshes remaining") before
   // checkUsable can say so.
-  const aiScene* scene =
-      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  // No aiProcess_JoinIdenticalVertices either: weldIdenticalVertices does
+  // it in linear time.
+  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw InputError("mesh '" + path + "': cannot be read: " + oneLine(importer.GetErrorString()));
   }
   TriangleMesh mesh;
   collect(*scene, *scene->mRootNode, Eigen::Matrix4d::Identity(), mesh);
+  detail::checkTriangleCount(path, mesh.triangles.size());
+  detail::weldIdenticalVertices(mesh);
   for (Eigen::Vector3d& v : mesh.vertices) v = v.cwiseProduct(scale);
   checkUsable(mesh, path);
   return mesh;

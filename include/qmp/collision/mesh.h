@@ -20,6 +20,11 @@
 ///   the link frame as stored, which is what ROS tools (RViz, MoveIt) show.
 /// - The URDF scale is applied per axis after the node transforms.
 /// - Faces are triangulated; points and lines are dropped.
+/// - Vertices at exactly the same position are merged (in linear time; not
+///   by assimp's JoinIdenticalVertices, which took 4 s on a million
+///   triangles).
+/// - A file of more than 2,000,000 triangles is refused (InputError naming
+///   the file and the count; a binary STL before it is read).
 ///
 /// Errors are qmp::InputError with one line naming the file: a missing file,
 /// a file assimp cannot parse (with assimp's error text), a mesh with no
