@@ -1,5 +1,6 @@
 #include "mesh_weld.h"
 
+#include <cctype>
 #include <cstdint>
 #include <cstring>
 #include <fstream>

@@ -8,10 +8,11 @@
 
 namespace qmp::collision::detail {
 
-/// The most triangles a mesh file may hold: 2,000,000 (a 100 MB binary
-/// STL). Loading 1,000,000 takes about 2 s of one core and 0.5 GB here
-/// (scripts/bench-large-mesh.sh), most of it FCL's bounding-volume tree.
-constexpr std::size_t kMaxMeshTriangles = 2000000;
+/// The most triangles a mesh file may hold: 500,000 (a 25 MB binary STL),
+/// which loads in about 2.5 s of one core and 0.25 GB on the 2-core
+/// development machine (scripts/bench-large-mesh.sh); 1,000,000 took 5.3 s
+/// and 0.47 GB, most of it FCL's bounding-volume tree (OBB fitting).
+constexpr std::size_t kMaxMeshTriangles = 500000;
 
 /// Merges vertices at exactly the same position (in first-appearance
 /// order) and renumbers the triangles: what assimp's

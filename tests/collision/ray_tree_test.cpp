@@ -67,7 +67,7 @@ TEST(MeshLimit, AMeshOverTheLimitIsRefusedNamingTheFileAndTheCount) {
     FAIL() << "no error";
   } catch (const qmp::InputError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "mesh 'big.obj': 2000001 triangles, more than the 2000000 a mesh may have");
+              "mesh 'big.obj': 500001 triangles, more than the 500000 a mesh may have");
   }
   EXPECT_NO_THROW(detail::checkTriangleCount("big.obj", detail::kMaxMeshTriangles));
 }

@@ -23,7 +23,7 @@
 /// - Vertices at exactly the same position are merged (in linear time; not
 ///   by assimp's JoinIdenticalVertices, which took 4 s on a million
 ///   triangles).
-/// - A file of more than 2,000,000 triangles is refused (InputError naming
+/// - A file of more than 500,000 triangles is refused (InputError naming
 ///   the file and the count; a binary STL before it is read).
 ///
 /// Errors are qmp::InputError with one line naming the file: a missing file,
