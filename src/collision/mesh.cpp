@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 #include <assimp/Importer.hpp>
 
+#include "mesh_weld.h"
 #include "qmp/error.h"
 
 namespace qmp::collision {
@@ -95,6 +96,7 @@ const aiScene* readScene(Assimp::Importer& importer, const std::string& path, un
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw InputError("mesh '" + path + "': no such file");
   }
+  detail::checkTriangleCount(path);
   const aiScene* scene = importer.ReadFile(path, flags);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw InputError("mesh '" + path + "': cannot be read: " + oneLine(importer.GetErrorString()));
@@ -144,10 +146,13 @@ TriangleMesh loadMesh(const std::string& path, const Eigen::Vector3d& scale,
   // No aiProcess_SortByPType: collect() drops points and lines itself, and
   // that step fails a file with no triangles ("No meshes remaining") before
   // checkUsable can say so.
-  const aiScene* scene =
-      readScene(importer, path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  // No aiProcess_JoinIdenticalVertices either: weldIdenticalVertices does
+  // it in linear time.
+  const aiScene* scene = readScene(importer, path, aiProcess_Triangulate);
   TriangleMesh mesh;
   collect(*scene, *scene->mRootNode, Eigen::Matrix4d::Identity(), mesh);
+  detail::checkTriangleCount(path, mesh.triangles.size());
+  detail::weldIdenticalVertices(mesh);
   for (Eigen::Vector3d& v : mesh.vertices) v = v.cwiseProduct(scale);
   checkUsable(mesh, path);
   return mesh;

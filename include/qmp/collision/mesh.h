@@ -24,6 +24,11 @@
 ///   X_UP file (x, y, z) -> (-y, x, z); Y_UP is unchanged.
 /// - The URDF scale is applied per axis after the node transforms.
 /// - Faces are triangulated; points and lines are dropped.
+/// - Vertices at exactly the same position are merged (in linear time; not
+///   by assimp's JoinIdenticalVertices, which took 4 s on a million
+///   triangles).
+/// - A file of more than 500,000 triangles is refused (InputError naming
+///   the file and the count; a binary STL before it is read).
 ///
 /// Errors are qmp::InputError with one line naming the file: a missing file,
 /// a file assimp cannot parse (with assimp's error text), a mesh with no
