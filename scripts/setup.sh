@@ -12,6 +12,9 @@ $SUDO apt-get install -y --no-install-recommends \
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
   chromium
+# Slurm and munge, for the one-node cluster that scripts/slurm/ tests
+# campaigns on (the daemons are started by that test only).
+$SUDO apt-get install -y --no-install-recommends slurm-wlm munge
 # The viewer bundles three.js with Node.js; a machine that has a Node.js of
 # its own (with npm inside) keeps it, since Debian's npm conflicts with it.
 if ! command -v npm > /dev/null; then

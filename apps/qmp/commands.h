@@ -38,7 +38,8 @@ struct LevelsArgs {
 };
 
 struct BenchArgs {
-  std::string problem;
+  /// One or more; several make (problem, planner, run) triples in this order.
+  std::vector<std::string> problems;
   std::vector<std::string> planners{"qmp", "prm", "rrtconnect"};
   unsigned runs{10};
   double timeLimit{10.0};
@@ -51,6 +52,28 @@ struct BenchArgs {
   bool quiet{false};
   bool simplify{false};
   std::vector<std::string> params;  ///< "KEY=VALUE", for qmp
+  std::vector<std::string> plannerParams;  ///< "PLANNER:KEY=VALUE"
+  std::string shard;                       ///< "K/N", K 0-based; empty: all runs
+};
+
+/// `qmp merge LOG...`: the shards' logs into one set of outputs.
+struct MergeArgs {
+  std::vector<std::string> logs;
+  std::string log{"merged.log"};  ///< the merged OMPL log(s), one per problem
+  std::string json{"merged.json"};
+  /// As in BenchArgs: unset, beside the merged log; "": none.
+  std::optional<std::string> db, plot;
+  bool quiet{false};
+};
+
+/// `qmp campaign FILE`: run a campaign file's shards here, or write Slurm scripts.
+struct CampaignArgs {
+  std::string file;
+  bool local{false};
+  bool slurm{false};
+  unsigned jobs{1};  ///< shards: worker processes (--local), array tasks (--slurm)
+  std::string out;   ///< empty: "<campaign name>-results"
+  bool quiet{false};
 };
 
 /// @throws InputError for a malformed "KEY=VALUE" or a key given twice.
@@ -60,5 +83,7 @@ int runPlan(const PlanArgs& args);
 /// Returns 0 once the levels are printed.
 int runLevels(const LevelsArgs& args);
 int runBench(const BenchArgs& args);
+int runMerge(const MergeArgs& args);
+int runCampaign(const CampaignArgs& args);
 
 }  // namespace qmp::cli

@@ -7,6 +7,9 @@
 //   qmp bench PROBLEM [--planners P1,P2,...] [--runs N] [--time-limit S] [--seed N]
 //                     [--log FILE.log] [--json FILE.json] [--db FILE.db]
 //                     [--plot FILE.svg] [--simplify] [--quiet] [--param KEY=VALUE ...]
+//   qmp bench PROBLEM... [--shard K/N] [--planner-param PLANNER:KEY=VALUE ...] (as above)
+//   qmp merge LOG... [--log FILE.log] [--json FILE.json] [--db FILE.db] [--plot FILE.svg]
+//   qmp campaign FILE.yaml (--local | --slurm) [--jobs N] [--out DIR]
 //   qmp view RESULT.json [-o view.html] [--problem PROBLEM]
 //
 // Exit codes: 0 solved and certified (bench: finished), 1 not solved,
@@ -124,7 +127,10 @@ int main(int argc, char** argv) {
   unsigned benchSeed = 0;
   CLI::App* benchCmd =
       app.add_subcommand("bench", "Run planners repeatedly and compare (OMPL benchmark log)");
-  benchCmd->add_option("PROBLEM", bench.problem, problemHelp)->required();
+  benchCmd->add_option("PROBLEM", bench.problems,
+                       problemHelp + ", or a problem file; several make (problem, planner, run) "
+                       "triples, problems first")
+      ->required();
   benchCmd->add_option("--planners", bench.planners, "Comma-separated, of: " + plannerList())
       ->delimiter(',')
       ->capture_default_str();
@@ -148,6 +154,43 @@ int main(int argc, char** argv) {
   benchCmd->add_flag("--simplify", bench.simplify, "Simplify solved paths before measuring");
   benchCmd->add_flag("--quiet", bench.quiet, "No progress on stderr");
   benchCmd->add_option("--param", bench.params, "QMP parameter KEY=VALUE, repeatable");
+  benchCmd->add_option("--planner-param", bench.plannerParams,
+                       "Parameter of any planner, PLANNER:KEY=VALUE, repeatable");
+  benchCmd->add_option("--shard", bench.shard,
+                       "K/N: run only the triples i (in problem, planner, run order) with "
+                       "i % N == K, K from 0 to N-1; needs --seed. With several problems, "
+                       "--log FILE.log writes FILE.<i>.log for problem i");
+
+  qmp::cli::MergeArgs merge;
+  CLI::App* mergeCmd = app.add_subcommand(
+      "merge", "Merge the OMPL logs of 'qmp bench --shard' runs into one set of outputs");
+  mergeCmd->add_option("LOG", merge.logs, "The shards' logs, every problem's")->required();
+  mergeCmd->add_option("--log", merge.log,
+                       "The merged OMPL log (FILE.<i>.log per problem for several)")
+      ->capture_default_str();
+  mergeCmd->add_option("--json", merge.json, "JSON summary ('' to skip)")->capture_default_str();
+  mergeCmd->add_option("--db", merge.db,
+                       "Planner Arena database (default: the log path with extension .db; '' to "
+                       "skip)");
+  mergeCmd->add_option("--plot", merge.plot,
+                       "SVG box plot (default: the log path with extension .svg; '' to skip)");
+  mergeCmd->add_flag("--quiet", merge.quiet, "No messages on stderr");
+
+  qmp::cli::CampaignArgs campaign;
+  CLI::App* campaignCmd = app.add_subcommand(
+      "campaign", "Run a campaign file (docs/campaigns.md) as shards here, or write Slurm jobs");
+  campaignCmd->add_option("FILE", campaign.file, "The campaign file (YAML)")->required();
+  campaignCmd->add_flag("--local", campaign.local,
+                        "Run the shards here, as --jobs worker processes, then merge them");
+  campaignCmd->add_flag("--slurm", campaign.slurm,
+                        "Write a job-array script (one shard per task), a merge job and "
+                        "submit.sh into --out");
+  campaignCmd->add_option("--jobs", campaign.jobs, "The number of shards")
+      ->check(kPositiveInteger)
+      ->capture_default_str();
+  campaignCmd->add_option("--out", campaign.out,
+                          "Output folder (default: <campaign name>-results)");
+  campaignCmd->add_flag("--quiet", campaign.quiet, "No messages on stderr");
 
   std::string viewResult, viewOut{"view.html"}, viewProblem;
   CLI::App* viewCmd = app.add_subcommand("view", "Write a self-contained HTML viewer of a plan");
@@ -180,6 +223,8 @@ int main(int argc, char** argv) {
   try {
     if (viewCmd->parsed()) return qmp::cli::runView(viewResult, viewOut, viewProblem);
     if (levelsCmd->parsed()) return qmp::cli::runLevels(levels);
+    if (mergeCmd->parsed()) return qmp::cli::runMerge(merge);
+    if (campaignCmd->parsed()) return qmp::cli::runCampaign(campaign);
     return planCmd->parsed() ? qmp::cli::runPlan(plan) : qmp::cli::runBench(bench);
   } catch (const qmp::InputError& e) {
     std::cerr << "qmp: error: " << e.what() << std::endl;

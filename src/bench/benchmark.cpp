@@ -1,6 +1,7 @@
 #include "qmp/bench/benchmark.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -8,9 +9,11 @@
 #include <sstream>
 #include <utility>
 
+#include <ompl/config.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 #include <nlohmann/json.hpp>
 
@@ -30,9 +33,19 @@ const char* const kTimeKey = "time REAL";
 const char* const kSolvedKey = "solved BOOLEAN";
 const char* const kLengthKey = "solution length REAL";
 const char* const kSimplifiedLengthKey = "simplified solution length REAL";
-// Added by the post-run event; "BOOLEAN"/"REAL" keep the log parseable.
+// Added by the post-run event; the types keep the log parseable.
 const char* const kCertifiedKey = "certified BOOLEAN";
 const char* const kResolutionKey = "certificate resolution REAL";
+const char* const kFailureKey = "certificate failure TEXT";
+const char* const kSeedKey = "seed INTEGER";
+const char* const kRunIndexKey = "run index INTEGER";
+// Experiment properties: where the experiment stands in its campaign.
+const char* const kProblemIndexKey = "problem index INTEGER";
+const char* const kProblemsKey = "problems INTEGER";
+const char* const kPlannersKey = "planners TEXT";
+const char* const kPlannerIdsKey = "planner ids TEXT";
+const char* const kCertifierKey = "certifier BOOLEAN";
+const char* const kSimplifyKey = "simplify BOOLEAN";
 
 double median(std::vector<double> values) {
   if (values.empty()) return 0.0;
@@ -41,7 +54,9 @@ double median(std::vector<double> values) {
   return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
-std::optional<double> readReal(const ot::Benchmark::RunProperties& run, const char* key) {
+using Properties = std::map<std::string, std::string>;
+
+std::optional<double> readReal(const Properties& run, const char* key) {
   const auto it = run.find(key);
   if (it == run.end() || it->second.empty()) return std::nullopt;
   try {
@@ -51,49 +66,61 @@ std::optional<double> readReal(const ot::Benchmark::RunProperties& run, const ch
   }
 }
 
-bool readBool(const ot::Benchmark::RunProperties& run, const char* key) {
+std::optional<std::uint64_t> readInteger(const Properties& run, const char* key) {
+  const auto it = run.find(key);
+  if (it == run.end() || it->second.empty() ||
+      it->second.find_first_not_of("0123456789") != std::string::npos || it->second.size() > 19)
+    return std::nullopt;
+  return std::stoull(it->second);
+}
+
+bool readBool(const Properties& run, const char* key) {
   const auto it = run.find(key);
   return it != run.end() && (it->second == "1" || it->second == "true");
 }
 
-void validate(const BenchOptions& options) {
+std::string join(const std::vector<std::string>& items) {
+  std::string s;
+  for (const std::string& item : items) s += (s.empty() ? "" : ",") + item;
+  return s;
+}
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> items;
+  std::istringstream in(s);
+  for (std::string item; std::getline(in, item, ',');) items.push_back(item);
+  return items;
+}
+
+void validate(const BenchOptions& options, std::size_t problems) {
+  if (problems == 0) throw InputError("bench: no problems to benchmark");
   if (options.planners.empty()) throw InputError("bench: no planners to benchmark");
   if (options.runs == 0) throw InputError("bench: the number of runs must be at least 1");
   if (!(options.timeLimit > 0.0) || !std::isfinite(options.timeLimit))
     throw InputError("bench: the time limit must be a positive number of seconds");
   if (options.seed && *options.seed == 0)
     throw InputError("bench: the seed must be positive (OMPL ignores seed 0)");
+  if (options.shardCount == 0 || options.shardIndex >= options.shardCount)
+    throw InputError("bench: shard " + std::to_string(options.shardIndex) + "/" +
+                     std::to_string(options.shardCount) +
+                     " does not exist: K/N needs N >= 1 and 0 <= K < N");
   std::set<std::string> seen;
   for (const std::string& name : options.planners)
     if (!seen.insert(name).second)
       throw InputError("bench: planner '" + name + "' is listed twice");
+  for (const auto& [name, params] : options.plannerParams)
+    if (!seen.count(name))
+      throw InputError("bench: parameters are given for planner '" + name +
+                       "', which is not benchmarked");
 }
 
-/// Summarizes one planner's recorded runs; unsolved runs count as the limit.
-PlannerSummary summarize(const std::string& name, const ot::Benchmark::PlannerExperiment& exp,
-                         const BenchOptions& options) {
-  PlannerSummary s;
-  s.name = name;
-  std::vector<double> solvedLengths;
-  for (const auto& run : exp.runs) {
-    ++s.runs;
-    const bool solved = readBool(run, kSolvedKey);
-    double time = readReal(run, kTimeKey).value_or(options.timeLimit);
-    std::optional<double> length;
-    if (solved) {
-      ++s.solved;
-      if (options.simplify) length = readReal(run, kSimplifiedLengthKey);
-      if (!length) length = readReal(run, kLengthKey);
-      if (length) solvedLengths.push_back(*length);
-    } else {
-      time = options.timeLimit;
-    }
-    s.times.push_back(time);
-    s.lengths.push_back(length);
-  }
-  s.median_time = median(s.times);
-  if (!solvedLengths.empty()) s.median_path_length = median(solvedLengths);
-  return s;
+/// Reseeds ompl::RNG: the RNGs created afterwards follow `seed`. OMPL
+/// reports an error when RNGs exist already; here that is the intent.
+void reseed(std::uint32_t seed) {
+  const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  ompl::RNG::setSeed(seed);
+  ompl::msg::setLogLevel(level);
 }
 
 /// SpaceInformation::setup() copies its state space's parameters, and those
@@ -102,15 +129,158 @@ PlannerSummary summarize(const std::string& name, const ot::Benchmark::PlannerEx
 /// of the old ones (RealVectorStateSpace draws a new random one each time), so
 /// once a second SpaceInformation on the same space is set up (a certifier's,
 /// a planner's), the first one's copies read freed projections, and
-/// ompl::tools::Benchmark reads them: SimpleSetup::print before the runs,
-/// ParamSet::getParams before each planner's runs. Copying the space's current
-/// parameters again, as SpaceInformation::setup() does, binds them to the
-/// live projections.
+/// ompl::tools::Benchmark reads them: SimpleSetup::print before the run,
+/// ParamSet::getParams before it. Copying the space's current parameters
+/// again, as SpaceInformation::setup() does, binds them to the live projections.
 void refreshParams(const ob::SpaceInformationPtr& si) {
   if (!si) return;
   ob::ParamSet& params = si->params();
   params.clear();
   params.include(si->getStateSpace()->params());
+}
+
+std::map<std::string, std::string> paramsOf(const BenchOptions& options, const std::string& name) {
+  std::map<std::string, std::string> params;
+  const auto it = options.plannerParams.find(name);
+  if (it != options.plannerParams.end()) params = it->second;
+  if (name == "qmp")
+    for (const auto& [key, value] : options.qmpParams) params[key] = value;
+  return params;
+}
+
+/// "; " separates a log's values and a line ends a run: neither may be in one.
+std::string logSafe(std::string text) {
+  for (char& c : text)
+    if (c == ';' || c == '\n' || c == '\r') c = ',';
+  return text;
+}
+
+/// One run as ompl::tools::Benchmark records it.
+struct RunRecord {
+  LogPlanner block;  ///< one run
+  ot::Benchmark::CompleteExperiment exp;
+};
+
+RunRecord runOnce(const problem::Problem& problem, const std::string& plannerName,
+                  std::uint32_t seed, const BenchOptions& options) {
+  problem::PlannerOptions po;
+  po.params = paramsOf(options, plannerName);
+  po.seed = seed;
+  const ob::PlannerPtr planner = problem::makePlanner(plannerName, problem, po);
+
+  og::SimpleSetup setup(problem.full());
+  setup.setStartAndGoalStates(problem.startState(), problem.goalState());
+  // The problem's certifier, or the planner's constructor, may have set up a
+  // second SpaceInformation on a level's space. The planner's setup() inside
+  // Benchmark leaves set-up spaces alone. (Setting the planner up here first
+  // would break QRRT: Benchmark then hands it the problem definition again,
+  // and OMPL's QRRT, once set up, keeps a pointer into the first one.)
+  for (const auto& level : problem.levels) refreshParams(level.si);
+  refreshParams(planner->getSpaceInformation());
+  ot::Benchmark benchmark(setup, problem.name);
+  benchmark.addPlanner(planner);
+  benchmark.setPlannerSwitchEvent([&problem](const ob::PlannerPtr& p) {
+    refreshParams(problem.full());
+    refreshParams(p->getSpaceInformation());
+  });
+  benchmark.setPostRunEvent([&problem](const ob::PlannerPtr& p, ot::Benchmark::RunProperties& run) {
+    if (!readBool(run, kSolvedKey) || !problem.certify) return;
+    const auto path =
+        std::dynamic_pointer_cast<og::PathGeometric>(p->getProblemDefinition()->getSolutionPath());
+    const problem::Certificate cert =
+        path ? problem.certify(*path) : problem::Certificate{false, 0.0, 0, "no geometric path"};
+    run[kCertifiedKey] = cert.valid ? "1" : "0";
+    run[kResolutionKey] = std::to_string(cert.resolution);
+    if (!cert.valid) {
+      run[kSolvedKey] = "0";
+      run[kFailureKey] = logSafe(cert.reason.empty() ? "rejected" : cert.reason);
+    }
+  });
+
+  ot::Benchmark::Request request(options.timeLimit, 4096.0, 1);
+  request.displayProgress = false;    // it writes to std::cout
+  request.saveConsoleOutput = false;  // it writes a file into the working directory
+  request.simplify = options.simplify;
+  benchmark.benchmark(request);
+
+  RunRecord record;
+  record.exp = benchmark.getRecordedExperimentData();
+  if (record.exp.planners.empty() || record.exp.planners[0].runs.empty())
+    throw std::runtime_error("bench: OMPL's benchmark recorded no run of " + plannerName +
+                             " on " + problem.name);
+  const ot::Benchmark::PlannerExperiment& pe = record.exp.planners[0];
+  record.block.name = pe.name;
+  record.block.common = pe.common;
+  record.block.runs = {pe.runs[0]};
+  if (!pe.runsProgressData.empty()) {
+    record.block.hasProgress = true;
+    record.block.progressNames = pe.progressPropertyNames;
+    std::string line;
+    for (const auto& point : pe.runsProgressData[0]) {
+      for (const auto& [key, value] : point) line += value + ",";
+      line += ";";
+    }
+    record.block.progress = {line};
+  }
+  return record;
+}
+
+std::string statusEnum() {
+  std::string e = "status";
+  for (int i = 0; i < ob::PlannerStatus::TYPE_COUNT; ++i)
+    e += "|" + ob::PlannerStatus(static_cast<ob::PlannerStatus::StatusType>(i)).asString();
+  return e;
+}
+
+/// An experiment's header, before its runs.
+LogExperiment header(const problem::Problem& problem, std::size_t index, std::size_t problems,
+                     const std::vector<std::string>& plannerIds, unsigned baseSeed,
+                     const BenchOptions& options) {
+  LogExperiment exp;
+  exp.version = OMPL_VERSION;
+  exp.name = problem.name;
+  exp.properties[kProblemIndexKey] = std::to_string(index);
+  exp.properties[kProblemsKey] = std::to_string(problems);
+  exp.properties[kPlannersKey] = join(options.planners);
+  exp.properties[kPlannerIdsKey] = join(plannerIds);
+  exp.properties[kCertifierKey] = problem.certify ? "1" : "0";
+  exp.properties[kSimplifyKey] = options.simplify ? "1" : "0";
+  exp.seed = baseSeed;
+  exp.timeLimit = options.timeLimit;
+  exp.memoryLimit = 4096.0;
+  exp.runCount = options.runs;
+  exp.enums = {statusEnum()};
+  exp.startTime = ompl::time::as_string(ompl::time::now());
+  return exp;
+}
+
+/// Adds a recorded run to its planner's block (appended in campaign order).
+void addRun(LogExperiment& exp, RunRecord&& record, double seconds) {
+  if (exp.setupInfo.empty()) {
+    exp.setupInfo = record.exp.setupInfo;
+    exp.cpuInfo = record.exp.cpuInfo;
+    exp.host = record.exp.host;
+    exp.startTime = ompl::time::as_string(record.exp.startTime);
+  }
+  exp.totalDuration += seconds;
+  if (exp.planners.empty() || exp.planners.back().name != record.block.name) {
+    exp.planners.push_back(std::move(record.block));
+    return;
+  }
+  LogPlanner& p = exp.planners.back();
+  p.runs.push_back(std::move(record.block.runs[0]));
+  if (record.block.hasProgress) {
+    p.hasProgress = true;
+    p.progressNames = record.block.progressNames;
+    p.progress.push_back(record.block.progress[0]);
+  }
+}
+
+std::string plainName(const std::string& name, const std::vector<std::string>& ids,
+                      const std::vector<std::string>& names) {
+  for (std::size_t i = 0; i < ids.size() && i < names.size(); ++i)
+    if (ids[i] == name) return names[i];
+  return name;
 }
 
 void writeFile(const std::string& path, const std::string& what,
@@ -122,98 +292,96 @@ void writeFile(const std::string& path, const std::string& what,
 
 }  // namespace
 
-BenchResult runBenchmark(const problem::Problem& problem, const BenchOptions& options) {
-  validate(options);
-  if (options.seed && *options.seed != ompl::RNG::getSeed()) ompl::RNG::setSeed(*options.seed);
+std::uint32_t runSeed(unsigned baseSeed, const std::string& problem, const std::string& planner,
+                      unsigned runIndex) {
+  // FNV-1a over the four fields (NUL-separated), then SplitMix64's finalizer.
+  std::uint64_t h = 14695981039346656037ull;
+  const auto mix = [&h](const std::string& field) {
+    for (const unsigned char c : field) h = (h ^ c) * 1099511628211ull;
+    h = (h ^ 0u) * 1099511628211ull;
+  };
+  mix(std::to_string(baseSeed));
+  mix(problem);
+  mix(planner);
+  mix(std::to_string(runIndex));
+  h ^= h >> 30;
+  h *= 0xbf58476d1ce4e5b9ull;
+  h ^= h >> 27;
+  h *= 0x94d049bb133111ebull;
+  h ^= h >> 31;
+  return static_cast<std::uint32_t>(1 + h % 2147483646u);
+}
 
-  // Planners first, so that a bad name or parameter fails before any run.
-  std::vector<ob::PlannerPtr> planners;
-  for (const std::string& name : options.planners) {
-    problem::PlannerOptions po;
-    if (name == "qmp") po.params = options.qmpParams;
-    planners.push_back(problem::makePlanner(name, problem, po));
+std::vector<LogExperiment> runCampaign(const std::vector<BenchProblem>& problems,
+                                       const BenchOptions& options) {
+  validate(options, problems.size());
+  const unsigned baseSeed =
+      options.seed ? *options.seed
+                   : static_cast<unsigned>(1 + ompl::RNG::getSeed() % 2147483646u);
+
+  // Every problem once, and every planner on it, so that a bad name, file or
+  // parameter fails before any run.
+  std::vector<LogExperiment> exps;
+  std::set<std::string> names;
+  for (std::size_t p = 0; p < problems.size(); ++p) {
+    reseed(baseSeed);
+    const problem::Problem problem = problems[p].load();
+    if (!names.insert(problem.name).second)
+      throw InputError("bench: two problems are named '" + problem.name + "' (" + problems[p].spec +
+                       "); the runs' seeds need distinct names");
+    std::vector<std::string> ids;
+    for (const std::string& name : options.planners) {
+      problem::PlannerOptions po;
+      po.params = paramsOf(options, name);
+      ids.push_back("geometric_" + problem::makePlanner(name, problem, po)->getName());
+    }
+    exps.push_back(header(problem, p, problems.size(), ids, baseSeed, options));
   }
 
-  og::SimpleSetup setup(problem.full());
-  setup.setStartAndGoalStates(problem.startState(), problem.goalState());
-  // The problem's certifier, or a planner's constructor, may have set up a
-  // second SpaceInformation on a level's space. The planners' setup() inside
-  // Benchmark leaves set-up spaces alone. (Setting the planners up here first
-  // would break QRRT: Benchmark then hands it the problem definition again,
-  // and OMPL's QRRT, once set up, keeps a pointer into the first one.)
-  for (const auto& level : problem.levels) refreshParams(level.si);
-  for (const ob::PlannerPtr& p : planners) refreshParams(p->getSpaceInformation());
-  ot::Benchmark benchmark(setup, problem.name);
-  for (const ob::PlannerPtr& p : planners) benchmark.addPlanner(p);
-  // A planner's runs may set up a space again; Benchmark reads the next
-  // planner's parameters right after this event.
-  benchmark.setPlannerSwitchEvent([&problem](const ob::PlannerPtr& planner) {
-    refreshParams(problem.full());
-    refreshParams(planner->getSpaceInformation());
-  });
-
-  std::vector<unsigned> finished(planners.size(), 0), uncertified(planners.size(), 0);
-  std::vector<std::vector<std::string>> notes(planners.size());
-  benchmark.setPostRunEvent([&](const ob::PlannerPtr& planner, ot::Benchmark::RunProperties& run) {
-    const auto index = static_cast<unsigned>(std::find(planners.begin(), planners.end(), planner) -
-                                             planners.begin());
-    if (index >= planners.size()) return;
-    const unsigned runIndex = finished[index]++;
-    bool solved = readBool(run, kSolvedKey);
-    if (solved && problem.certify) {
-      const auto path = std::dynamic_pointer_cast<og::PathGeometric>(
-          planner->getProblemDefinition()->getSolutionPath());
-      const problem::Certificate cert =
-          path ? problem.certify(*path) : problem::Certificate{false, 0.0, 0, "no geometric path"};
-      run[kCertifiedKey] = cert.valid ? "1" : "0";
-      run[kResolutionKey] = std::to_string(cert.resolution);
-      if (!cert.valid) {
-        solved = false;
-        run[kSolvedKey] = "0";
-        ++uncertified[index];
-        notes[index].push_back("run " + std::to_string(runIndex) +
-                               ": path failed certification: " + cert.reason);
-      }
-    }
+  const std::size_t planners = options.planners.size(), runs = options.runs;
+  const std::size_t triples = problems.size() * planners * runs;
+  unsigned total = 0, done = 0;
+  for (std::size_t i = options.shardIndex; i < triples; i += options.shardCount) ++total;
+  for (std::size_t i = options.shardIndex; i < triples; i += options.shardCount) {
+    const std::size_t p = i / (planners * runs), l = (i / runs) % planners;
+    const auto r = static_cast<unsigned>(i % runs);
+    const std::string& plannerName = options.planners[l];
+    const std::uint32_t seed = runSeed(baseSeed, exps[p].name, plannerName, r);
+    const auto start = std::chrono::steady_clock::now();
+    reseed(seed);
+    const problem::Problem problem = problems[p].load();
+    RunRecord record = runOnce(problem, plannerName, seed, options);
+    Properties& run = record.block.runs[0];
+    run[kSeedKey] = std::to_string(seed);
+    run[kRunIndexKey] = std::to_string(r);
+    const bool solved = readBool(run, kSolvedKey);
+    const std::chrono::duration<double> seconds = std::chrono::steady_clock::now() - start;
+    addRun(exps[p], std::move(record), seconds.count());
+    ++done;
     if (!options.quiet && options.progress) {
       BenchProgress progress;
-      progress.planner = options.planners[index];
-      progress.run = runIndex + 1;
+      progress.problem = exps[p].name;
+      progress.planner = plannerName;
+      progress.run = r;
       progress.runs = options.runs;
-      progress.plannerIndex = index;
-      progress.planners = static_cast<unsigned>(planners.size());
+      progress.plannerIndex = static_cast<unsigned>(l);
+      progress.planners = static_cast<unsigned>(planners);
+      progress.done = done;
+      progress.total = total;
       progress.solved = solved;
       options.progress(progress);
     }
-  });
-
-  ot::Benchmark::Request request(options.timeLimit, 4096.0, options.runs);
-  request.displayProgress = false;    // it writes to std::cout
-  request.saveConsoleOutput = false;  // it writes a file into the working directory
-  request.simplify = options.simplify;
-  benchmark.benchmark(request);
-
-  const ot::Benchmark::CompleteExperiment& exp = benchmark.getRecordedExperimentData();
-  BenchResult result;
-  result.problem = problem.name;
-  result.timeLimit = options.timeLimit;
-  result.seed = static_cast<unsigned>(exp.seed);
-  for (std::size_t i = 0; i < planners.size(); ++i) {
-    PlannerSummary s;
-    if (i < exp.planners.size())
-      s = summarize(options.planners[i], exp.planners[i], options);
-    else
-      s.name = options.planners[i];
-    s.uncertified = uncertified[i];
-    s.notes = std::move(notes[i]);
-    if (!problem.certify)
-      s.notes.emplace_back("the problem has no certifier: paths not re-checked");
-    result.planners.push_back(std::move(s));
   }
+  return exps;
+}
 
+BenchResult runBenchmark(const problem::Problem& problem, const BenchOptions& options) {
+  const std::vector<BenchProblem> problems = {{problem.name, [&problem] { return problem; }}};
+  const std::vector<LogExperiment> exps = runCampaign(problems, options);
+  const BenchResult result = summarize(exps.at(0));
   if (!options.logPath.empty())
     writeFile(options.logPath, "benchmark log",
-              [&](std::ostream& out) { return benchmark.saveResultsToStream(out); });
+              [&](std::ostream& out) { return writeLog(out, exps[0]); });
   if (!options.jsonPath.empty())
     writeFile(options.jsonPath, "benchmark JSON", [&](std::ostream& out) {
       out << toJson(result) << '\n';
@@ -222,27 +390,105 @@ BenchResult runBenchmark(const problem::Problem& problem, const BenchOptions& op
   return result;
 }
 
-std::string toJson(const BenchResult& result) {
+BenchResult summarize(const LogExperiment& exp) {
+  BenchResult result;
+  result.problem = exp.name;
+  result.timeLimit = exp.timeLimit;
+  result.seed = static_cast<unsigned>(exp.seed);
+  const auto property = [&exp](const char* key) {
+    const auto it = exp.properties.find(key);
+    return it == exp.properties.end() ? std::string() : it->second;
+  };
+  const bool simplify = property(kSimplifyKey) == "1";
+  const bool certifier = property(kCertifierKey) != "0";
+  const std::vector<std::string> names = split(property(kPlannersKey));
+  const std::vector<std::string> ids = split(property(kPlannerIdsKey));
+  for (const LogPlanner& block : exp.planners) {
+    PlannerSummary s;
+    s.name = plainName(block.name, ids, names);
+    std::vector<double> solvedLengths;
+    for (std::size_t k = 0; k < block.runs.size(); ++k) {
+      const Properties& run = block.runs[k];
+      ++s.runs;
+      const bool solved = readBool(run, kSolvedKey);
+      const auto index = readInteger(run, kRunIndexKey);
+      s.runIndices.push_back(index ? static_cast<unsigned>(*index) : static_cast<unsigned>(k));
+      s.seeds.push_back(readInteger(run, kSeedKey).value_or(0));
+      s.solvedFlags.push_back(solved);
+      double time = readReal(run, kTimeKey).value_or(exp.timeLimit);
+      std::optional<double> length;
+      if (solved) {
+        ++s.solved;
+        if (simplify) length = readReal(run, kSimplifiedLengthKey);
+        if (!length) length = readReal(run, kLengthKey);
+        if (length) solvedLengths.push_back(*length);
+      } else {
+        time = exp.timeLimit;
+      }
+      if (run.count(kCertifiedKey) && !readBool(run, kCertifiedKey)) {
+        ++s.uncertified;
+        const auto failure = run.find(kFailureKey);
+        s.notes.push_back("run " + std::to_string(s.runIndices.back()) +
+                          ": path failed certification" +
+                          (failure == run.end() ? "" : ": " + failure->second));
+      }
+      s.times.push_back(time);
+      s.lengths.push_back(length);
+    }
+    s.median_time = median(s.times);
+    if (!solvedLengths.empty()) s.median_path_length = median(solvedLengths);
+    if (!certifier) s.notes.emplace_back("the problem has no certifier: paths not re-checked");
+    result.planners.push_back(std::move(s));
+  }
+  return result;
+}
+
+namespace {
+
+nlohmann::ordered_json toJsonValue(const BenchResult& result) {
   using json = nlohmann::ordered_json;
   const auto optional = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
   json planners = json::array();
   for (const PlannerSummary& s : result.planners) {
     json lengths = json::array();
     for (const auto& l : s.lengths) lengths.push_back(optional(l));
+    json flags = json::array();
+    for (const bool f : s.solvedFlags) flags.push_back(f);
     planners.push_back({{"name", s.name},
                         {"runs", s.runs},
                         {"solved", s.solved},
                         {"uncertified", s.uncertified},
                         {"times", s.times},
                         {"lengths", lengths},
+                        {"run_indices", s.runIndices},
+                        {"seeds", s.seeds},
+                        {"solved_flags", flags},
                         {"median_time", s.median_time},
                         {"median_path_length", optional(s.median_path_length)},
                         {"notes", s.notes}});
   }
-  const json doc = {{"problem", result.problem},
-                    {"time_limit", result.timeLimit},
-                    {"seed", result.seed},
-                    {"planners", planners}};
+  return {{"problem", result.problem},
+          {"time_limit", result.timeLimit},
+          {"seed", result.seed},
+          {"planners", planners}};
+}
+
+}  // namespace
+
+std::string toJson(const BenchResult& result) { return toJsonValue(result).dump(2); }
+
+std::string toJson(const std::vector<BenchResult>& results,
+                   std::optional<std::pair<unsigned, unsigned>> shard) {
+  using json = nlohmann::ordered_json;
+  json doc;
+  if (results.size() == 1) {
+    doc = toJsonValue(results[0]);
+  } else {
+    json problems = json::array();
+    for (const BenchResult& r : results) problems.push_back(toJsonValue(r));
+    doc = {{"problems", problems}};
+  }
+  if (shard) doc["shard"] = {{"index", shard->first}, {"count", shard->second}};
   return doc.dump(2);
 }
 

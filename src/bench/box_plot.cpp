@@ -291,3 +291,34 @@ std::string boxPlotSvg(const BenchResult& result, const BoxPlotStyle& style) {
 }
 
 }  // namespace qmp::bench
+
+namespace qmp::bench {
+
+std::string boxPlotsSvg(const std::vector<BenchResult>& results, const BoxPlotStyle& style) {
+  if (results.size() == 1) return boxPlotSvg(results[0], style);
+  std::vector<std::string> panels;
+  double width = 0.0, height = 0.0;
+  std::vector<double> tops;
+  for (const BenchResult& r : results) {
+    const std::size_t n = std::max<std::size_t>(r.planners.size(), 1);
+    const double w =
+        style.width > 0.0 ? style.width
+                          : std::max(layout::kMinWidth, layout::kLeft + layout::kRight + layout::kSlot * n);
+    width = std::max(width, w);
+    tops.push_back(height);
+    height += style.height;
+    std::string panel = boxPlotSvg(r, style);
+    // Nested documents keep their own coordinates; only the offset changes.
+    const std::string open = "<svg ";
+    panel.replace(0, open.size(), "<svg y=\"" + std::to_string(tops.back()) + "\" ");
+    panels.push_back(std::move(panel));
+  }
+  std::ostringstream svg;
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << width
+      << "\" height=\"" << height << "\" viewBox=\"0 0 " << width << ' ' << height << "\">\n";
+  for (const std::string& panel : panels) svg << panel << '\n';
+  svg << "</svg>";
+  return svg.str();
+}
+
+}  // namespace qmp::bench

@@ -164,6 +164,11 @@ std::string requireStatisticsTool(const std::string& dbPath, const std::string& 
 
 void writePlannerArenaDb(const std::string& logPath, const std::string& dbPath,
                          const std::string& tool) {
+  writePlannerArenaDb(std::vector<std::string>{logPath}, dbPath, tool);
+}
+
+void writePlannerArenaDb(const std::vector<std::string>& logPaths, const std::string& dbPath,
+                         const std::string& tool) {
   const std::string program = requireStatisticsTool(dbPath, tool);
   std::error_code ec;
   if (fs::is_directory(dbPath, ec)) throw InputError(prefix(tool, dbPath) + ": it is a directory");
@@ -174,7 +179,10 @@ void writePlannerArenaDb(const std::string& logPath, const std::string& dbPath,
     throw InputError(prefix(tool, dbPath) + ": cannot remove the existing file: " + ec.message());
 
   int error = 0;
-  const ProcessResult run = runProcess(program, {tool, logPath, "-d", dbPath}, error);
+  std::vector<std::string> args{tool};
+  args.insert(args.end(), logPaths.begin(), logPaths.end());
+  args.insert(args.end(), {"-d", dbPath});
+  const ProcessResult run = runProcess(program, args, error);
   if (error != 0)
     throw InputError(prefix(tool, dbPath) + ": cannot run " + program + ": " +
                      std::strerror(error));
@@ -187,7 +195,9 @@ void writePlannerArenaDb(const std::string& logPath, const std::string& dbPath,
     why = "it exited with status 0 but wrote no database";
   if (why.empty()) return;
   const std::string said = lastLine(run.output);
-  throw InputError(prefix(tool, dbPath) + " from '" + logPath + "': " + why +
+  std::string from = "'" + (logPaths.empty() ? std::string() : logPaths.front()) + "'";
+  if (logPaths.size() > 1) from += " and " + std::to_string(logPaths.size() - 1) + " more logs";
+  throw InputError(prefix(tool, dbPath) + " from " + from + ": " + why +
                    (said.empty() ? "" : ": " + said));
 }
 

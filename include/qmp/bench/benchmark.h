@@ -1,46 +1,75 @@
 /// @file
-/// @brief Runs planners repeatedly on one problem through ompl::tools::Benchmark.
+/// @brief Runs planners repeatedly on problems, one seeded run at a time.
 ///
-/// Every planner plans on the same SpaceInformation (problem.full(), QMP's
-/// last level), so all share one validity checker and one motion validator.
-/// Each solved path is re-checked with problem.certify; a path that fails is
-/// counted as unsolved. The results go to OMPL's standard log (readable by
-/// ompl_benchmark_statistics.py / Planner Arena) and to a JSON summary.
+/// The runs are the triples (problem, planner, run index), in the canonical
+/// order: problems as given, then planners as given, then run indices
+/// 0 ... runs-1; triple i (0-based) of P problems x L planners x R runs is
+/// i = (p L + l) R + r. Shard K of N (0 <= K < N) runs the triples with
+/// i % N == K, so N shards together run every triple exactly once.
+///
+/// Each run has its own seed, runSeed(base seed, problem name, planner name,
+/// run index), which does not depend on the shard: before the run,
+/// ompl::RNG is reseeded with it, the problem is built again and the planner
+/// is made afresh, so that the run draws the same random numbers in any
+/// process and after any other runs. It is planned through an
+/// ompl::tools::Benchmark of one run, on the problem's full
+/// SpaceInformation (problem.full(), QMP's last level). Each solved path is
+/// re-checked with problem.certify; a path that fails counts as unsolved.
+///
+/// The results are one OMPL log experiment per problem (ompl_log.h), with
+/// the run properties "seed INTEGER" and "run index INTEGER" added, and
+/// experiment properties naming the campaign's problems and planners, so
+/// that logs of shards can be merged (merge.h) into the logs an unsharded
+/// run writes.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "qmp/bench/ompl_log.h"
 #include "qmp/problem/problem.h"
 
 namespace qmp::bench {
 
 /// Where a benchmark stands, after each finished run.
 struct BenchProgress {
+  std::string problem;
   std::string planner;
-  unsigned run{0};  ///< runs of `planner` finished so far
-  unsigned runs{0};
+  unsigned run{0};  ///< the run index of the run just finished
+  unsigned runs{0};  ///< runs per planner
   unsigned plannerIndex{0};
   unsigned planners{0};
+  unsigned done{0};   ///< runs of this process finished so far
+  unsigned total{0};  ///< runs this process makes (its shard's share)
   bool solved{false};  ///< of the run just finished (certified)
+};
+
+/// A problem to benchmark: `load` builds it (again before every run).
+struct BenchProblem {
+  std::string spec;  ///< what the user named it by, for messages
+  std::function<problem::Problem()> load;
 };
 
 struct BenchOptions {
   std::vector<std::string> planners;  ///< names of problem::plannerNames()
   unsigned runs{10};
   double timeLimit{10};  ///< seconds per run
-  /// The seed of ompl::RNG. Seed it before building the problem (the CLI
-  /// does); if it differs from ompl::RNG::getSeed(), runBenchmark reseeds,
-  /// which makes only the RNGs created afterwards (the planners') follow it.
+  /// The base seed of the runs' seeds; unset: one drawn from ompl::RNG's
+  /// seed (then the runs differ from process to process).
   std::optional<unsigned> seed;
-  std::string logPath;                           ///< OMPL's log; empty: not written
-  std::string jsonPath;                          ///< JSON summary; empty: not written
-  bool quiet{false};                             ///< true: `progress` is not called
-  bool simplify{false};                          ///< simplify solved paths (OMPL's simplifier)
+  unsigned shardIndex{0};  ///< 0-based
+  unsigned shardCount{1};
+  std::string logPath;   ///< OMPL's log (one problem); empty: not written
+  std::string jsonPath;  ///< JSON summary; empty: not written
+  bool quiet{false};     ///< true: `progress` is not called
+  bool simplify{false};  ///< simplify solved paths (OMPL's simplifier)
   std::map<std::string, std::string> qmpParams;  ///< ParamSet overrides for qmp
+  /// ParamSet overrides per planner name (qmpParams adds to "qmp").
+  std::map<std::string, std::map<std::string, std::string>> plannerParams;
   std::function<void(const BenchProgress&)> progress;
 };
 
@@ -51,6 +80,9 @@ struct PlannerSummary {
   unsigned uncertified{0};    ///< solved by the planner, rejected by certify
   std::vector<double> times;  ///< per run, seconds; unsolved counted as the time limit
   std::vector<std::optional<double>> lengths;  ///< per run, empty when unsolved
+  std::vector<unsigned> runIndices;            ///< per run
+  std::vector<std::uint64_t> seeds;            ///< per run
+  std::vector<bool> solvedFlags;               ///< per run, certified
   double median_time{0.0};
   std::optional<double> median_path_length;  ///< over the solved runs
   std::vector<std::string> notes;            ///< e.g. why a path failed certification
@@ -59,17 +91,42 @@ struct PlannerSummary {
 struct BenchResult {
   std::string problem;
   double timeLimit{0.0};
-  unsigned seed{0};  ///< ompl::RNG's seed during the benchmark
+  unsigned seed{0};  ///< the base seed
   std::vector<PlannerSummary> planners;
 };
 
-/// @throws InputError for an unknown planner or parameter, no planners,
-/// zero runs, a non-positive time limit, or a log/JSON file that cannot be written.
+/// The seed of one run: a hash of its triple and the base seed, in
+/// [1, 2^31 - 1]. Changing any of the four changes it.
+std::uint32_t runSeed(unsigned baseSeed, const std::string& problem, const std::string& planner,
+                      unsigned runIndex);
+
+/// Runs this shard's share of the triples; returns one experiment per
+/// problem, in order (one with no planners when the shard has no run of it).
+/// Writes no files (options.logPath and jsonPath are not used).
+/// @throws InputError for an unknown planner or parameter, no planners or
+/// problems, zero runs, a non-positive time limit, a bad shard, two problems
+/// with one name, or a problem that cannot be built.
+std::vector<LogExperiment> runCampaign(const std::vector<BenchProblem>& problems,
+                                       const BenchOptions& options);
+
+/// One problem, all runs (the shard options are honoured too), reusing
+/// `problem` for every run (its copies share its spaces); writes
+/// options.logPath and options.jsonPath if set.
+/// @throws InputError as runCampaign, or for a log/JSON file that cannot be written.
 BenchResult runBenchmark(const problem::Problem& problem, const BenchOptions& options);
 
+/// The summary of one experiment of runCampaign or of a log.
+BenchResult summarize(const LogExperiment& exp);
+
 /// {"problem", "time_limit", "seed", "planners": [{"name", "runs", "solved",
-/// "uncertified", "times", "lengths", "median_time", "median_path_length", "notes"}]}
+/// "uncertified", "times", "lengths", "run_indices", "seeds", "solved_flags",
+/// "median_time", "median_path_length", "notes"}]}
 std::string toJson(const BenchResult& result);
+
+/// One result: toJson(result); several: {"problems": [toJson(each), ...]}.
+/// A shard adds "shard": {"index", "count"}.
+std::string toJson(const std::vector<BenchResult>& results,
+                   std::optional<std::pair<unsigned, unsigned>> shard = std::nullopt);
 
 /// A fixed-width table, one row per planner, for a terminal.
 std::string formatTable(const BenchResult& result);

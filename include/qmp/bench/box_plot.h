@@ -52,3 +52,11 @@ struct BoxPlotStyle {
 std::string boxPlotSvg(const BenchResult& result, const BoxPlotStyle& style = {});
 
 }  // namespace qmp::bench
+
+namespace qmp::bench {
+
+/// One result: boxPlotSvg(result). Several: one SVG document with one
+/// panel per result (each a nested <svg> of boxPlotSvg), stacked top to bottom.
+std::string boxPlotsSvg(const std::vector<BenchResult>& results, const BoxPlotStyle& style = {});
+
+}  // namespace qmp::bench

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace qmp::bench {
 
@@ -33,6 +34,10 @@ std::string requireStatisticsTool(const std::string& dbPath,
 /// (the message ends with the last line it printed), or leaves no database;
 /// or when `dbPath` is a directory or cannot be removed.
 void writePlannerArenaDb(const std::string& logPath, const std::string& dbPath,
+                         const std::string& tool = kStatisticsTool);
+
+/// The same for several logs in one database (one experiment each, in order).
+void writePlannerArenaDb(const std::vector<std::string>& logPaths, const std::string& dbPath,
                          const std::string& tool = kStatisticsTool);
 
 }  // namespace qmp::bench
