@@ -94,7 +94,8 @@ void checkOutputs(const BenchOutputs& o, std::size_t experiments) {
 
 void writeOutputs(const std::vector<bench::LogExperiment>& exps, const BenchOutputs& o) {
   const auto wrote = [&o](const std::string& path) {
-    if (!o.quiet && !path.empty()) std::cerr << "qmp " << o.command << ": wrote " << path << std::endl;
+    if (!o.quiet && !path.empty())
+      std::cerr << "qmp " << o.command << ": wrote " << path << std::endl;
   };
   std::vector<bench::BenchResult> results;
   std::vector<std::string> logs;

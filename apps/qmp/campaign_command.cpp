@@ -58,7 +58,8 @@ void check(const bench::Campaign& c) {
   bench::runCampaign(problems, options);
 }
 
-int runLocal(const bench::Campaign& c, const CampaignArgs& args, const bench::CampaignLayout& layout) {
+int runLocal(const bench::Campaign& c, const CampaignArgs& args,
+             const bench::CampaignLayout& layout) {
   const std::string qmp = bench::ownExecutable();
   std::vector<bench::ChildProcess> workers;
   for (unsigned k = 0; k < args.jobs; ++k) {
@@ -142,9 +143,8 @@ int runCampaign(const CampaignArgs& args) {
                      std::to_string(c.triples()) + " runs of " + args.file);
   check(c);
   bench::CampaignLayout layout;
-  layout.outDir = fs::absolute(args.out.empty() ? c.name + "-results" : args.out)
-                      .lexically_normal()
-                      .string();
+  layout.outDir =
+      fs::absolute(args.out.empty() ? c.name + "-results" : args.out).lexically_normal().string();
   if (!layout.outDir.empty() && layout.outDir.size() > 1 && layout.outDir.back() == '/')
     layout.outDir.pop_back();
   makeFolders(layout.outDir);

@@ -51,7 +51,7 @@ struct BenchArgs {
   std::optional<std::string> db, plot;
   bool quiet{false};
   bool simplify{false};
-  std::vector<std::string> params;  ///< "KEY=VALUE", for qmp
+  std::vector<std::string> params;         ///< "KEY=VALUE", for qmp
   std::vector<std::string> plannerParams;  ///< "PLANNER:KEY=VALUE"
   std::string shard;                       ///< "K/N", K 0-based; empty: all runs
 };

@@ -127,8 +127,10 @@ int main(int argc, char** argv) {
   unsigned benchSeed = 0;
   CLI::App* benchCmd =
       app.add_subcommand("bench", "Run planners repeatedly and compare (OMPL benchmark log)");
-  benchCmd->add_option("PROBLEM", bench.problems,
-                       problemHelp + ", or a problem file; several make (problem, planner, run) "
+  benchCmd
+      ->add_option("PROBLEM", bench.problems,
+                   problemHelp +
+                       ", or a problem file; several make (problem, planner, run) "
                        "triples, problems first")
       ->required();
   benchCmd->add_option("--planners", bench.planners, "Comma-separated, of: " + plannerList())
@@ -165,8 +167,8 @@ int main(int argc, char** argv) {
   CLI::App* mergeCmd = app.add_subcommand(
       "merge", "Merge the OMPL logs of 'qmp bench --shard' runs into one set of outputs");
   mergeCmd->add_option("LOG", merge.logs, "The shards' logs, every problem's")->required();
-  mergeCmd->add_option("--log", merge.log,
-                       "The merged OMPL log (FILE.<i>.log per problem for several)")
+  mergeCmd
+      ->add_option("--log", merge.log, "The merged OMPL log (FILE.<i>.log per problem for several)")
       ->capture_default_str();
   mergeCmd->add_option("--json", merge.json, "JSON summary ('' to skip)")->capture_default_str();
   mergeCmd->add_option("--db", merge.db,

@@ -206,8 +206,8 @@ RunRecord runOnce(const problem::Problem& problem, const std::string& plannerNam
   RunRecord record;
   record.exp = benchmark.getRecordedExperimentData();
   if (record.exp.planners.empty() || record.exp.planners[0].runs.empty())
-    throw std::runtime_error("bench: OMPL's benchmark recorded no run of " + plannerName +
-                             " on " + problem.name);
+    throw std::runtime_error("bench: OMPL's benchmark recorded no run of " + plannerName + " on " +
+                             problem.name);
   const ot::Benchmark::PlannerExperiment& pe = record.exp.planners[0];
   record.block.name = pe.name;
   record.block.common = pe.common;
@@ -316,8 +316,7 @@ std::vector<LogExperiment> runCampaign(const std::vector<BenchProblem>& problems
                                        const BenchOptions& options) {
   validate(options, problems.size());
   const unsigned baseSeed =
-      options.seed ? *options.seed
-                   : static_cast<unsigned>(1 + ompl::RNG::getSeed() % 2147483646u);
+      options.seed ? *options.seed : static_cast<unsigned>(1 + ompl::RNG::getSeed() % 2147483646u);
 
   // Every problem once, and every planner on it, so that a bad name, file or
   // parameter fails before any run.

@@ -302,8 +302,9 @@ std::string boxPlotsSvg(const std::vector<BenchResult>& results, const BoxPlotSt
   for (const BenchResult& r : results) {
     const std::size_t n = std::max<std::size_t>(r.planners.size(), 1);
     const double w =
-        style.width > 0.0 ? style.width
-                          : std::max(layout::kMinWidth, layout::kLeft + layout::kRight + layout::kSlot * n);
+        style.width > 0.0
+            ? style.width
+            : std::max(layout::kMinWidth, layout::kLeft + layout::kRight + layout::kSlot * n);
     width = std::max(width, w);
     tops.push_back(height);
     height += style.height;

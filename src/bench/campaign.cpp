@@ -7,8 +7,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "qmp/error.h"
 #include "qmp/bench/ompl_log.h"
+#include "qmp/error.h"
 #include "qmp/problem/builtin.h"
 
 namespace qmp::bench {
@@ -94,7 +94,8 @@ void readSlurm(const Reader& reader, const YAML::Node& node, SlurmSettings& slur
     slurm.extra = reader.list(node["extra"], "slurm.extra");
     for (const std::string& option : slurm.extra)
       if (option.rfind("--", 0) != 0 || option.find('\n') != std::string::npos)
-        reader.fail("slurm.extra", "expected sbatch options such as '--qos=long', got '" + option + "'");
+        reader.fail("slurm.extra",
+                    "expected sbatch options such as '--qos=long', got '" + option + "'");
   }
   for (const std::string* value : {&slurm.partition, &slurm.account, &slurm.mem, &slurm.time})
     if (value->find_first_of(" \t\n'\"$`\\") != std::string::npos)
@@ -113,8 +114,9 @@ Campaign loadCampaign(const std::string& path) {
     throw InputError(path + ": line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
   const Reader reader(path);
-  reader.onlyKeys(root, "", {"name", "problems", "planners", "runs", "time_limit", "seed",
-                             "simplify", "params", "slurm"});
+  reader.onlyKeys(root, "",
+                  {"name", "problems", "planners", "runs", "time_limit", "seed", "simplify",
+                   "params", "slurm"});
   for (const char* key : {"problems", "planners", "runs", "time_limit", "seed"})
     if (!root[key]) reader.fail(key, "missing (required)");
 
@@ -188,11 +190,11 @@ std::vector<std::string> shardArguments(const Campaign& campaign, const std::str
   std::ostringstream limit;
   limit.precision(17);
   limit << campaign.timeLimit;
-  args.insert(args.end(), {"--planners", planners, "--runs", std::to_string(campaign.runs),
-                           "--time-limit", limit.str(), "--seed", std::to_string(campaign.seed),
-                           "--shard", shard + "/" + std::to_string(shards), "--log",
-                           layout.shardLog(shard), "--json", layout.shardJson(shard), "--db", "",
-                           "--plot", "", "--quiet"});
+  args.insert(args.end(),
+              {"--planners", planners, "--runs", std::to_string(campaign.runs), "--time-limit",
+               limit.str(), "--seed", std::to_string(campaign.seed), "--shard",
+               shard + "/" + std::to_string(shards), "--log", layout.shardLog(shard), "--json",
+               layout.shardJson(shard), "--db", "", "--plot", "", "--quiet"});
   if (campaign.simplify) args.emplace_back("--simplify");
   for (const auto& [planner, params] : campaign.params)
     for (const auto& [key, value] : params)
@@ -224,8 +226,9 @@ std::string shardTime(const Campaign& campaign, unsigned shards) {
 
 std::string shellQuote(const std::string& word) {
   const auto plain = [](const std::string& s) {
-    return !s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
-                                             "0123456789_./:=,+-@%") == std::string::npos;
+    return !s.empty() && s.find_first_not_of(
+                             "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                             "0123456789_./:=,+-@%") == std::string::npos;
   };
   const auto quote = [&plain](const std::string& s) {
     if (plain(s)) return s;
@@ -237,7 +240,8 @@ std::string shellQuote(const std::string& word) {
   std::size_t begin = 0;
   for (;;) {
     const std::size_t at = word.find(kTaskVariable, begin);
-    const std::string piece = word.substr(begin, at == std::string::npos ? std::string::npos : at - begin);
+    const std::string piece =
+        word.substr(begin, at == std::string::npos ? std::string::npos : at - begin);
     if (!piece.empty() || (at == std::string::npos && out.empty())) out += quote(piece);
     if (at == std::string::npos) return out;
     out += std::string("\"") + kTaskVariable + "\"";
@@ -275,8 +279,8 @@ SlurmScripts slurmScripts(const Campaign& campaign, unsigned shards, const std::
         << "#SBATCH --array=0-" << shards - 1 << '\n'
         << "#SBATCH --ntasks=1\n"
         << "#SBATCH --cpus-per-task=1\n"
-        << "#SBATCH --time=" << (campaign.slurm.time.empty() ? shardTime(campaign, shards) : campaign.slurm.time)
-        << '\n'
+        << "#SBATCH --time="
+        << (campaign.slurm.time.empty() ? shardTime(campaign, shards) : campaign.slurm.time) << '\n'
         << "#SBATCH --output=" << layout.outDir << "/logs/shard-%a.out\n";
   resources(array, campaign.slurm);
   array << "set -euo pipefail\n"

@@ -33,7 +33,8 @@ std::string property(const SourcedLog& log, const char* key) {
 }
 
 std::size_t index(const std::string& value, const SourcedLog& log, const char* key) {
-  if (value.empty() || value.size() > 9 || value.find_first_not_of("0123456789") != std::string::npos)
+  if (value.empty() || value.size() > 9 ||
+      value.find_first_not_of("0123456789") != std::string::npos)
     throw InputError("merge: " + log.source + ": " + key + " is '" + value + "', not an index");
   return std::stoul(value);
 }
@@ -99,7 +100,8 @@ LogPlanner mergePlanner(const std::string& id, const std::vector<const SourcedLo
         if (r >= runCount)
           throw InputError("merge: " + log->source + ": " + id + " run " + std::to_string(r) +
                            " is beyond the " + std::to_string(runCount) + " runs per planner");
-        const auto [at, inserted] = byIndex.emplace(static_cast<unsigned>(r), RunRef{log, &block, row});
+        const auto [at, inserted] =
+            byIndex.emplace(static_cast<unsigned>(r), RunRef{log, &block, row});
         if (!inserted)
           throw InputError("merge: " + problem + ", " + id + ": run " + std::to_string(r) +
                            " is in both " + at->second.log->source + " and " + log->source +

@@ -17,7 +17,8 @@ bool startsWith(const std::string& s, const std::string& prefix) {
 }
 
 bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 /// Reads a log line by line, keeping the line number for messages.
@@ -116,7 +117,8 @@ class LineReader {
 std::pair<std::string, std::string> keyValue(LineReader& reader, const std::string& what) {
   const std::string line = reader.next(what);
   const auto eq = line.find(" = ");
-  if (eq == std::string::npos) reader.fail("expected " + what + " 'KEY = VALUE', got '" + line + "'");
+  if (eq == std::string::npos)
+    reader.fail("expected " + what + " 'KEY = VALUE', got '" + line + "'");
   return {line.substr(0, eq), line.substr(eq + 3)};
 }
 
@@ -218,17 +220,21 @@ LogExperiment readLog(std::istream& in, const std::string& source) {
     exp.version = line.size() > at + 9 ? line.substr(at + 9) : "";
   }
   line = reader.next("'Experiment NAME'");
-  if (!startsWith(line, "Experiment ")) reader.fail("expected 'Experiment NAME', got '" + line + "'");
+  if (!startsWith(line, "Experiment "))
+    reader.fail("expected 'Experiment NAME', got '" + line + "'");
   exp.name = line.substr(11);
   if (reader.peek(line) && endsWith(line, " experiment properties")) {
     const std::size_t n = reader.count("experiment properties");
-    for (std::size_t i = 0; i < n; ++i) exp.properties.insert(keyValue(reader, "an experiment property"));
+    for (std::size_t i = 0; i < n; ++i)
+      exp.properties.insert(keyValue(reader, "an experiment property"));
   }
   line = reader.next("'Running on HOST'");
-  if (!startsWith(line, "Running on ")) reader.fail("expected 'Running on HOST', got '" + line + "'");
+  if (!startsWith(line, "Running on "))
+    reader.fail("expected 'Running on HOST', got '" + line + "'");
   exp.host = line.substr(11);
   line = reader.next("'Starting at DATE'");
-  if (!startsWith(line, "Starting at ")) reader.fail("expected 'Starting at DATE', got '" + line + "'");
+  if (!startsWith(line, "Starting at "))
+    reader.fail("expected 'Starting at DATE', got '" + line + "'");
   exp.startTime = line.substr(12);
   exp.setupInfo = reader.block("the setup");
   if (reader.peek(line) && line == "<<<|") exp.cpuInfo = reader.block("the CPU information");
@@ -239,8 +245,7 @@ LogExperiment readLog(std::istream& in, const std::string& source) {
     exp.runCount = static_cast<unsigned>(reader.count("runs per planner"));
   exp.totalDuration = reader.number("seconds spent to collect the data");
   if (reader.peek(line) && (endsWith(line, " enum type") || endsWith(line, " enum types"))) {
-    const std::size_t n =
-        reader.count(endsWith(line, " enum type") ? "enum type" : "enum types");
+    const std::size_t n = reader.count(endsWith(line, " enum type") ? "enum type" : "enum types");
     for (std::size_t i = 0; i < n; ++i) exp.enums.push_back(reader.next("an enum"));
   }
   const std::size_t planners = reader.count("planners");
@@ -263,8 +268,8 @@ std::string numberedPath(const std::string& path, std::size_t index, std::size_t
   if (count == 1 || path.empty()) return path;
   const std::size_t slash = path.find_last_of('/');
   const std::size_t dot = path.find_last_of('.');
-  const bool hasExtension = dot != std::string::npos && dot > 0 &&
-                            (slash == std::string::npos || dot > slash + 1);
+  const bool hasExtension =
+      dot != std::string::npos && dot > 0 && (slash == std::string::npos || dot > slash + 1);
   const std::string stem = hasExtension ? path.substr(0, dot) : path;
   const std::string extension = hasExtension ? path.substr(dot) : "";
   return stem + "." + std::to_string(index) + extension;

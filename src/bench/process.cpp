@@ -41,20 +41,19 @@ class FileActions {
 ChildProcess::ChildProcess(const std::string& program, const std::vector<std::string>& args,
                            const std::string& outputPath) {
   const int out = ::open(outputPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (out < 0)
-    throw InputError("cannot write '" + outputPath + "': " + std::strerror(errno));
+  if (out < 0) throw InputError("cannot write '" + outputPath + "': " + std::strerror(errno));
   FileActions actions;
-  const bool ok =
-      actions.ok() &&
-      posix_spawn_file_actions_addopen(actions.get(), STDIN_FILENO, "/dev/null", O_RDONLY, 0) == 0 &&
-      posix_spawn_file_actions_adddup2(actions.get(), out, STDOUT_FILENO) == 0 &&
-      posix_spawn_file_actions_adddup2(actions.get(), out, STDERR_FILENO) == 0;
+  const bool ok = actions.ok() &&
+                  posix_spawn_file_actions_addopen(actions.get(), STDIN_FILENO, "/dev/null",
+                                                   O_RDONLY, 0) == 0 &&
+                  posix_spawn_file_actions_adddup2(actions.get(), out, STDOUT_FILENO) == 0 &&
+                  posix_spawn_file_actions_adddup2(actions.get(), out, STDERR_FILENO) == 0;
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
-  const int error = ok ? posix_spawn(&pid_, program.c_str(), actions.get(), nullptr, argv.data(),
-                                     environ)
-                       : ENOMEM;
+  const int error =
+      ok ? posix_spawn(&pid_, program.c_str(), actions.get(), nullptr, argv.data(), environ)
+         : ENOMEM;
   ::close(out);
   if (error != 0) {
     pid_ = -1;

@@ -120,8 +120,9 @@ TEST(OmplLog, WritesWhatItReadsAndNamesTheLineOfAnError) {
   exp.planners = {p};
   std::stringstream text;
   ASSERT_TRUE(qb::writeLog(text, exp));
-  EXPECT_TRUE(contains(text.str(), "\n2 properties for each run\nsolved BOOLEAN\ntime REAL\n2 runs\n"
-                                   "1; 0.1; \n; 0.2; \n"))
+  EXPECT_TRUE(contains(text.str(),
+                       "\n2 properties for each run\nsolved BOOLEAN\ntime REAL\n2 runs\n"
+                       "1; 0.1; \n; 0.2; \n"))
       << text.str();
   const qb::LogExperiment back = qb::readLog(text, "x.log");
   EXPECT_EQ(back.name, exp.name);
@@ -160,9 +161,11 @@ TEST(Shards, RunEachTripleOnceWithTheSeedOfAnUnshardedRun) {
   for (const auto& log : logs)
     if (log.source.rfind("shard-1.", 0) == 0)
       for (const auto& summary : qb::summarize(log.exp).planners)
-        for (unsigned r : summary.runIndices) shard1.insert(log.exp.name + " " + summary.name + " " + std::to_string(r));
-  EXPECT_EQ(shard1, (std::set<std::string>{"builtin:hypercube-4 qmp 1", "builtin:hypercube-4 rrtconnect 1",
-                                           "builtin:planar-arm qmp 1", "builtin:planar-arm rrtconnect 1"}));
+        for (unsigned r : summary.runIndices)
+          shard1.insert(log.exp.name + " " + summary.name + " " + std::to_string(r));
+  EXPECT_EQ(shard1,
+            (std::set<std::string>{"builtin:hypercube-4 qmp 1", "builtin:hypercube-4 rrtconnect 1",
+                                   "builtin:planar-arm qmp 1", "builtin:planar-arm rrtconnect 1"}));
 
   std::vector<qb::SourcedLog> read;
   for (const auto& log : logs) read.push_back({log.source, roundTrip(log.exp)});
@@ -297,8 +300,9 @@ TEST_F(CampaignFile, NamesTheFileAndTheFieldOfAnError) {
   EXPECT_TRUE(contains(m, "runs: expected a positive integer")) << m;
   m = error("problems: [nosuch.yaml]\nplanners: [qmp]\nruns: 2\ntime_limit: 1\nseed: 1\n");
   EXPECT_TRUE(contains(m, "problems: no problem file")) << m;
-  m = error("problems: [builtin:planar-arm]\nplanners: [qmp]\nruns: 2\ntime_limit: 1\nseed: 1\n"
-            "params: {prm: {x: 1}}\n");
+  m = error(
+      "problems: [builtin:planar-arm]\nplanners: [qmp]\nruns: 2\ntime_limit: 1\nseed: 1\n"
+      "params: {prm: {x: 1}}\n");
   EXPECT_TRUE(contains(m, "params.prm: unknown key")) << m;
 }
 

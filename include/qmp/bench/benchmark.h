@@ -39,12 +39,12 @@ namespace qmp::bench {
 struct BenchProgress {
   std::string problem;
   std::string planner;
-  unsigned run{0};  ///< the run index of the run just finished
+  unsigned run{0};   ///< the run index of the run just finished
   unsigned runs{0};  ///< runs per planner
   unsigned plannerIndex{0};
   unsigned planners{0};
-  unsigned done{0};   ///< runs of this process finished so far
-  unsigned total{0};  ///< runs this process makes (its shard's share)
+  unsigned done{0};    ///< runs of this process finished so far
+  unsigned total{0};   ///< runs this process makes (its shard's share)
   bool solved{false};  ///< of the run just finished (certified)
 };
 
@@ -63,10 +63,10 @@ struct BenchOptions {
   std::optional<unsigned> seed;
   unsigned shardIndex{0};  ///< 0-based
   unsigned shardCount{1};
-  std::string logPath;   ///< OMPL's log (one problem); empty: not written
-  std::string jsonPath;  ///< JSON summary; empty: not written
-  bool quiet{false};     ///< true: `progress` is not called
-  bool simplify{false};  ///< simplify solved paths (OMPL's simplifier)
+  std::string logPath;                           ///< OMPL's log (one problem); empty: not written
+  std::string jsonPath;                          ///< JSON summary; empty: not written
+  bool quiet{false};                             ///< true: `progress` is not called
+  bool simplify{false};                          ///< simplify solved paths (OMPL's simplifier)
   std::map<std::string, std::string> qmpParams;  ///< ParamSet overrides for qmp
   /// ParamSet overrides per planner name (qmpParams adds to "qmp").
   std::map<std::string, std::map<std::string, std::string>> plannerParams;

@@ -44,8 +44,8 @@ Campaign loadCampaign(const std::string& path);
 /// Where the shards and the merge write, under `outDir`.
 struct CampaignLayout {
   std::string outDir;
-  std::string shardLog(const std::string& shard) const;   ///< shards/shard-<K>.log
-  std::string shardJson(const std::string& shard) const;  ///< shards/shard-<K>.json
+  std::string shardLog(const std::string& shard) const;     ///< shards/shard-<K>.log
+  std::string shardJson(const std::string& shard) const;    ///< shards/shard-<K>.json
   std::string shardOutput(const std::string& shard) const;  ///< logs/shard-<K>.out
   std::string mergedLog() const;   ///< campaign.log (campaign.<i>.log for several problems)
   std::string mergedDb() const;    ///< campaign.db
