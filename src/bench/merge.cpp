@@ -135,14 +135,17 @@ LogExperiment mergeProblem(const std::vector<const SourcedLog*>& group) {
   exp.totalDuration = 0.0;
   std::set<std::string> hosts;
   std::string hostList;
+  bool haveStart = false;
   const SourcedLog* setupFrom = nullptr;
   const std::vector<std::string> ids = split(property(first, kPlannerIdsKey));
   for (const SourcedLog* log : group) {
     exp.totalDuration += log->exp.totalDuration;
     if (!log->exp.planners.empty() && hosts.insert(log->exp.host).second)
       hostList += (hostList.empty() ? "" : ",") + log->exp.host;
-    if (!log->exp.planners.empty() && log->exp.startTime < exp.startTime)
+    if (!log->exp.planners.empty() && (!haveStart || log->exp.startTime < exp.startTime)) {
       exp.startTime = log->exp.startTime;
+      haveStart = true;
+    }
     // The setup text of the log with the problem's first run.
     for (const LogPlanner& block : log->exp.planners)
       if (!ids.empty() && block.name == ids[0])
