@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "qmp/bench/benchmark.h"
+#include "qmp/bench/box_plot.h"
 #include "qmp/bench/campaign.h"
 #include "qmp/bench/merge.h"
 #include "qmp/bench/ompl_log.h"
@@ -325,4 +326,29 @@ TEST_F(CampaignFile, SlurmScriptsRunOneShardPerArrayTaskAndMergeAfterThem) {
   EXPECT_TRUE(contains(s.submit, "--dependency=afterok:\"$array\" merge.sbatch")) << s.submit;
   EXPECT_EQ(qb::shellQuote("it's"), "'it'\\''s'");
   EXPECT_EQ(qb::shellQuote(""), "''");
+}
+
+TEST(BoxPlots, StackOnePanelPerProblem) {
+  qb::BenchResult a;
+  a.problem = "first";
+  a.timeLimit = 1.0;
+  qb::PlannerSummary s;
+  s.name = "qmp";
+  s.runs = 2;
+  s.solved = 2;
+  s.times = {0.1, 0.2};
+  a.planners = {s};
+  qb::BenchResult b = a;
+  b.problem = "second";
+  const std::string svg = qb::boxPlotsSvg({a, b});
+  std::size_t panels = 0, boxes = 0;
+  for (std::size_t at = svg.find("<svg "); at != std::string::npos; at = svg.find("<svg ", at + 1))
+    ++panels;
+  for (std::size_t at = svg.find("class=\"box\""); at != std::string::npos;
+       at = svg.find("class=\"box\"", at + 1))
+    ++boxes;
+  EXPECT_EQ(panels, 3u);  // the document and two panels
+  EXPECT_EQ(boxes, 2u);
+  EXPECT_TRUE(contains(svg, "<svg y=\"440")) << svg.substr(0, 400);
+  EXPECT_EQ(qb::boxPlotsSvg({a}), qb::boxPlotSvg(a));
 }
