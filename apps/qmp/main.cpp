@@ -23,6 +23,7 @@
 
 #include "commands.h"
 #include "qmp/error.h"
+#include "qmp/problem/limits.h"
 #include "qmp/problem/planner_factory.h"
 #include "view.h"
 
@@ -39,36 +40,45 @@ std::string plannerList() {
 }
 
 /// Plain-worded checks: CLI11's PositiveNumber prints the range of a double.
-const CLI::Validator kPositiveInteger(
-    [](std::string& value) -> std::string {
-      constexpr unsigned long long kMax = std::numeric_limits<unsigned>::max();
-      const bool digits = !value.empty() && value.size() <= 10 &&
-                          value.find_first_not_of("0123456789") == std::string::npos;
-      if (digits) {
-        const unsigned long long n = std::stoull(value);
-        if (n >= 1 && n <= kMax) return {};
-      }
-      return "must be an integer from 1 to " + std::to_string(kMax) + ", got '" + value + "'";
-    },
-    "POSITIVE INTEGER");
+/// Whole numbers from `min` to 2^32 - 1.
+CLI::Validator wholeNumber(unsigned long long min, const std::string& description) {
+  return CLI::Validator(
+      [min](std::string& value) -> std::string {
+        constexpr unsigned long long kMax = std::numeric_limits<unsigned>::max();
+        const bool digits = !value.empty() && value.size() <= 10 &&
+                            value.find_first_not_of("0123456789") == std::string::npos;
+        if (digits) {
+          const unsigned long long n = std::stoull(value);
+          if (n >= min && n <= kMax) return {};
+        }
+        return "must be an integer from " + std::to_string(min) + " to " + std::to_string(kMax) +
+               ", got '" + value + "'";
+      },
+      description);
+}
+
+const CLI::Validator kPositiveInteger = wholeNumber(1, "POSITIVE INTEGER");
+const CLI::Validator kSeedValue = wholeNumber(0, "SEED");
 
 const CLI::Validator kPositiveSeconds(
     [](std::string& value) -> std::string {
       try {
         std::size_t used = 0;
         const double seconds = std::stod(value, &used);
-        if (used == value.size() && seconds > 0.0 && std::isfinite(seconds)) return {};
+        if (used == value.size() && seconds > 0.0 && seconds <= qmp::problem::kMaxTimeLimit)
+          return {};
       } catch (const std::exception&) {
       }
-      return "must be a positive number of seconds, got '" + value + "'";
+      return "must be a positive number of seconds, at most 1e7, got '" + value + "'";
     },
     "SECONDS");
 
 CLI::Option* addSeed(CLI::App& cmd, unsigned& seed) {
   return cmd
       .add_option("--seed", seed,
-                  "Seed of OMPL's random numbers, for reproducible runs (default: random)")
-      ->check(kPositiveInteger);
+                  "Seed of OMPL's random numbers, 0 to 4294967295, for reproducible runs "
+                  "(default: random)")
+      ->check(kSeedValue);
 }
 
 }  // namespace
@@ -110,15 +120,19 @@ int main(int argc, char** argv) {
   planCmd->add_flag("--no-simplify", planNoSimplify,
                     "Keep the raw certified path (default: shorten it with OMPL's "
                     "PathSimplifier and certify it again)");
-  planCmd->add_option("--package-path", plan.packagePath,
-                      "A folder searched for package:// URIs, repeatable");
+  planCmd
+      ->add_option("--package-path", plan.packagePath,
+                   "A folder searched for package:// URIs, repeatable")
+      ->check(CLI::ExistingDirectory);
 
   qmp::cli::LevelsArgs levels;
   CLI::App* levelsCmd = app.add_subcommand(
       "levels", "Print a problem's levels, their spaces and the nesting check, without planning");
   levelsCmd->add_option("PROBLEM", levels.problem, problemHelp + ", or a problem file")->required();
-  levelsCmd->add_option("--package-path", levels.packagePath,
-                        "A folder searched for package:// URIs, repeatable");
+  levelsCmd
+      ->add_option("--package-path", levels.packagePath,
+                   "A folder searched for package:// URIs, repeatable")
+      ->check(CLI::ExistingDirectory);
 
   qmp::cli::BenchArgs bench;
   unsigned benchSeed = 0;
@@ -170,11 +184,11 @@ int main(int argc, char** argv) {
   if (planTimeOpt->count() > 0) plan.timeLimit = planTimeLimit;
   if (planCmd->parsed() && planSeedOpt->count() > 0) {
     plan.seed = planSeed;
-    ompl::RNG::setSeed(planSeed);
+    ompl::RNG::setSeed(qmp::problem::omplSeed(planSeed));
   }
   if (benchCmd->parsed() && benchSeedOpt->count() > 0) {
     bench.seed = benchSeed;
-    ompl::RNG::setSeed(benchSeed);
+    ompl::RNG::setSeed(qmp::problem::omplSeed(benchSeed));
   }
 
   try {

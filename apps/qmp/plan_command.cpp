@@ -21,6 +21,7 @@
 
 #include "commands.h"
 #include "load_problem.h"
+#include "output_file.h"
 #include "progress.h"
 #include "qmp/error.h"
 #include "qmp/planners/qmp.h"
@@ -369,18 +370,14 @@ int runPlan(const PlanArgs& planArgs) {
   const ob::PlannerPtr planner = problem::makePlanner(args.planner, problem, options);
 
   // Opened before planning, so that a bad path fails before a long run.
-  std::ofstream file;
-  const std::string& output = planArgs.output;
-  if (!output.empty()) {
-    file.open(output);
-    if (!file) throw InputError("cannot write the path to '" + output + "'");
-  }
+  std::optional<OutputFile> file;
+  if (!planArgs.output.empty()) file.emplace(planArgs.output, "the path");
   if (!planArgs.view.empty()) requireViewer(&problem);
   const PlanOutcome out = plan(args, problem, planner);
   json doc = toJson(args, problem, out);
   if (planArgs.roadmap) addRoadmaps(doc, *planner, problem);
-  if (file.is_open() && !(file << doc.dump(2) << '\n' << std::flush))
-    throw InputError("cannot write the path to '" + output + "'");
+  // Names with bytes that are not UTF-8 (a file name) are written with U+FFFD.
+  if (file) file->commit(doc.dump(2, ' ', false, json::error_handler_t::replace) + '\n');
   if (!planArgs.view.empty()) writeViewHtml(problem, doc, planArgs.view);
   std::cout << summaryLine(args, out) << std::endl;
   if (!out.simplifyNote.empty() && !args.quiet)

@@ -121,13 +121,16 @@ void writeViewHtml(const problem::Problem& problem, const json& result,
 
 int runView(const std::string& resultJson, const std::string& outHtml,
             const std::string& problemPath) {
+  std::error_code ec;
+  if (fs::is_directory(resultJson, ec))
+    throw InputError(resultJson + ": is a directory, not a result written by 'qmp plan'");
   requireViewer();
   std::ifstream in(resultJson, std::ios::binary);
   if (!in) throw InputError("cannot read '" + resultJson + "'");
   json result;
   try {
     result = json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     throw InputError(resultJson + ": not valid JSON: " + e.what());
   }
   if (!result.is_object()) throw InputError(resultJson + ": expected a JSON object");
@@ -139,7 +142,6 @@ int runView(const std::string& resultJson, const std::string& outHtml,
   const problem::Problem problem = problem::loadProblemFile(problemFile, options);
   writePage(problem, result, fs::path(resultJson).filename().string(), outHtml);
 
-  std::error_code ec;
   const auto bytes = fs::file_size(outHtml, ec);
   std::ostringstream line;
   line << "qmp view: wrote " << outHtml;

@@ -20,6 +20,7 @@
 #include <ompl/util/Exception.h>
 
 #include "qmp/error.h"
+#include "qmp/problem/limits.h"
 #include "qmp/planners/qmp.h"
 #include "qmp/spaces/quotient_space.h"
 
@@ -150,7 +151,7 @@ ob::PlannerPtr makeBare(const std::string& name, const Problem& problem,
   if (name == "qmp") {
     auto qmp = std::make_shared<qmp::planners::QMP>(problem.levelSpaces());
     qmp->settings().epsilon = problem.epsilon;
-    if (options.seed) qmp->setSeed(*options.seed);
+    if (options.seed) qmp->setSeed(omplSeed(*options.seed));
     // QMP returns only certified paths: a segment that fails the fine
     // re-check leaves the roadmap and the search goes on.
     if (problem.certify) {

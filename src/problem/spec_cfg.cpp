@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "qmp/error.h"
+#include "qmp/problem/limits.h"
+#include "qmp/problem/utf8.h"
 
 namespace qmp::problem {
 namespace {
@@ -70,6 +72,7 @@ class CfgReader {
   std::map<std::string, Section> parse() const {
     std::ifstream in(file_);
     std::error_code ec;
+    if (fs::is_directory(file_, ec)) fail(0, "is a directory, not a problem file");
     if (!fs::is_regular_file(file_, ec) || !in) fail(0, "cannot open the problem file");
     std::map<std::string, Section> sections;
     Section* current = nullptr;
@@ -133,6 +136,7 @@ class CfgReader {
     p = p.lexically_normal();
     std::error_code ec;
     if (!fs::is_regular_file(p, ec)) {
+      if (fs::is_directory(p, ec)) fail(e.line, "[problem] " + key + ": is a directory: " + p.string());
       fail(e.line, "[problem] " + key + ": file not found: " + p.string());
     }
     return p.string();
@@ -209,6 +213,7 @@ BenchmarkSpec readBenchmark(const CfgReader& r, const std::map<std::string, Sect
       const Entry& e = it->second.entries.at(key);
       if (key == "time_limit") {
         b.timeLimit = r.positive(e, "benchmark", key);
+        if (b.timeLimit > kMaxTimeLimit) r.fail(e.line, "[benchmark] time_limit: at most 1e7 s");
       } else if (key == "mem_limit") {
         b.memLimit = r.positive(e, "benchmark", key);
       } else if (key == "run_count") {
@@ -252,8 +257,9 @@ ProblemSpec loadProblemCfg(const std::string& path) {
   ProblemSpec spec;
   spec.sourcePath = path;
   spec.fromCfg = true;
-  spec.name = fs::path(path).stem().string();
+  spec.name = replaceInvalidUtf8(fs::path(path).stem().string());
   if (auto it = p.entries.find("name"); it != p.entries.end() && !it->second.value.empty()) {
+    if (!isValidUtf8(it->second.value)) r.fail(it->second.line, "[problem] name: not valid UTF-8");
     spec.name = it->second.value;
   }
   // OMPL.app writes z and the axis only for SE(3) problems.

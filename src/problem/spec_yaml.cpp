@@ -12,6 +12,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "qmp/error.h"
+#include "qmp/problem/limits.h"
+#include "qmp/problem/utf8.h"
 
 namespace qmp::problem {
 namespace {
@@ -126,6 +128,13 @@ class Reader {
     return value;
   }
 
+  /// Seconds, at most kMaxTimeLimit.
+  double timeLimit(const YAML::Node& node, const std::string& field) const {
+    const double value = positive(node, field);
+    if (value > kMaxTimeLimit) fail(node, field + ": at most 1e7 seconds, got " + node.Scalar());
+    return value;
+  }
+
   long long integer(const YAML::Node& node, const std::string& field) const {
     long long value = 0;
     if (!node.IsScalar() || !YAML::convert<long long>::decode(node, value)) {
@@ -142,7 +151,15 @@ class Reader {
     return value;
   }
 
+  /// Names and words end up in JSON, so they must be UTF-8; file paths
+  /// (pathString) may hold any bytes the file system allows.
   std::string string(const YAML::Node& node, const std::string& field) const {
+    const std::string text = pathString(node, field);
+    if (!isValidUtf8(text)) fail(node, field + ": not valid UTF-8 text");
+    return text;
+  }
+
+  std::string pathString(const YAML::Node& node, const std::string& field) const {
     if (!node.IsScalar() || node.Scalar().empty()) {
       fail(node, field + ": expected a non-empty string, got " + describe(node));
     }
@@ -172,11 +189,14 @@ class Reader {
   /// folder can be moved as a whole.
   std::string existingPath(const YAML::Node& node, const std::string& field,
                            bool directory = false) const {
-    fs::path p(string(node, field));
+    fs::path p(pathString(node, field));
     if (p.is_relative()) p = folder_ / p;
     p = p.lexically_normal();
     std::error_code ec;
     const bool ok = directory ? fs::is_directory(p, ec) : fs::is_regular_file(p, ec);
+    if (!ok && !directory && fs::is_directory(p, ec)) {
+      fail(node, field + ": is a directory, not a file: " + p.string());
+    }
     if (!ok) {
       fail(node, field + ": " + (directory ? "folder" : "file") + " not found: " + p.string());
     }
@@ -499,11 +519,12 @@ PlannerSpec readPlanner(const Reader& r, const YAML::Node& node) {
   PlannerSpec planner;
   if (const auto* n = m.find("name")) planner.name = r.string(*n, m.field("name"));
   if (const auto* n = m.find("time_limit"))
-    planner.timeLimit = r.positive(*n, m.field("time_limit"));
+    planner.timeLimit = r.timeLimit(*n, m.field("time_limit"));
   if (const auto* n = m.find("seed")) {
     std::uint64_t seed = 0;
-    if (!n->IsScalar() || !YAML::convert<std::uint64_t>::decode(*n, seed)) {
-      r.fail(*n, m.field("seed") + ": expected a whole number >= 0, got " + r.describe(*n));
+    if (!n->IsScalar() || !YAML::convert<std::uint64_t>::decode(*n, seed) || seed > kMaxSeed) {
+      r.fail(*n, m.field("seed") + ": expected a whole number from 0 to " +
+                     std::to_string(kMaxSeed) + ", got " + r.describe(*n));
     }
     planner.seed = seed;
   }
@@ -531,7 +552,7 @@ BenchmarkSpec readBenchmark(const Reader& r, const YAML::Node& node) {
   const MapView m =
       r.openMap(node, "benchmark", {"time_limit", "mem_limit", "run_count", "planners"});
   BenchmarkSpec b;
-  if (const auto* n = m.find("time_limit")) b.timeLimit = r.positive(*n, m.field("time_limit"));
+  if (const auto* n = m.find("time_limit")) b.timeLimit = r.timeLimit(*n, m.field("time_limit"));
   if (const auto* n = m.find("mem_limit")) b.memLimit = r.positive(*n, m.field("mem_limit"));
   if (const auto* n = m.find("run_count")) {
     const long long count = r.integer(*n, m.field("run_count"));
@@ -554,6 +575,7 @@ BenchmarkSpec readBenchmark(const Reader& r, const YAML::Node& node) {
 ProblemSpec loadProblemYaml(const std::string& path) {
   const Reader r(path);
   std::error_code ec;
+  if (fs::is_directory(path, ec)) r.fail("is a directory, not a problem file");
   if (!fs::is_regular_file(path, ec)) r.fail("cannot open the problem file");
   YAML::Node root;
   try {
@@ -573,7 +595,7 @@ ProblemSpec loadProblemYaml(const std::string& path) {
 
   ProblemSpec spec;
   spec.sourcePath = path;
-  spec.name = fs::path(path).stem().string();
+  spec.name = replaceInvalidUtf8(fs::path(path).stem().string());
   if (const auto* n = top.find("name")) spec.name = r.string(*n, "name");
   // The robot comes first: the base type decides how levels and states read.
   spec.robot = readRobot(r, r.require(top, "robot"));

@@ -35,8 +35,8 @@ class Reader {
     srdf.sourcePath = source_;
     const char* robotName = robot->Attribute("name");
     if (robotName != nullptr && !model_.name.empty() && model_.name != robotName) {
-      srdf.warnings.push_back(source_ + ": robot '" + robotName + "' but the URDF's robot is '" +
-                              model_.name + "'");
+      throw InputError(source_ + ": <robot name> is '" + robotName + "', but the URDF's robot is '" +
+                       model_.name + "': the SRDF is for another robot");
     }
     for (const auto* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
       const std::string tag = e->Name();
@@ -153,6 +153,7 @@ Srdf parseSrdfString(const std::string& xml, const Model& model, const std::stri
 
 Srdf loadSrdf(const std::string& path, const Model& model) {
   std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError("SRDF file '" + path + "' is a directory");
   if (!fs::is_regular_file(path, ec)) throw InputError("SRDF file '" + path + "' does not exist");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("SRDF file '" + path + "' cannot be read");

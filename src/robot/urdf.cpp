@@ -4,11 +4,13 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <set>
 #include <sstream>
 #include <system_error>
 #include <utility>
 
+#include <console_bridge/console.h>
 #include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -55,6 +57,7 @@ XmlFacts checkXml(const std::string& xml, const std::string& source) {
       throw InputError(where(source, l) + ": link '" + name + "' is declared twice");
     }
   }
+  if (links.empty()) throw InputError(source + ": the URDF has no <link>");
   std::set<std::string> children;
   for (const auto* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
     const auto* c = j->FirstChildElement("child");
@@ -104,6 +107,32 @@ XmlFacts checkXml(const std::string& xml, const std::string& source) {
   }
   return facts;
 }
+
+/// Keeps urdfdom's console_bridge log off the console while it parses and
+/// remembers its first error, so that the reason becomes one line of an
+/// InputError. Parses are serialised: the handler is process-wide.
+class UrdfdomLog : public console_bridge::OutputHandler {
+ public:
+  UrdfdomLog() : lock_(mutex()) { console_bridge::useOutputHandler(this); }
+  ~UrdfdomLog() override { console_bridge::restorePreviousOutputHandler(); }
+  UrdfdomLog(const UrdfdomLog&) = delete;
+  UrdfdomLog& operator=(const UrdfdomLog&) = delete;
+
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && firstError_.empty()) {
+      firstError_ = text.substr(0, text.find('\n'));
+    }
+  }
+  const std::string& firstError() const { return firstError_; }
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> lock_;
+  std::string firstError_;
+};
 
 Eigen::Isometry3d toIsometry(const urdf::Pose& p) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
@@ -221,6 +250,10 @@ class Builder {
           throw InputError(here + ": " + e.what());
         }
         std::error_code ec;
+        if (fs::is_directory(g.meshPath, ec)) {
+          throw InputError(here + " '" + g.meshPath + "' is a directory (from '" + m.filename +
+                           "')");
+        }
         if (!fs::is_regular_file(g.meshPath, ec)) {
           throw InputError(here + " '" + g.meshPath + "' does not exist (from '" + m.filename +
                            "')");
@@ -329,19 +362,26 @@ Model parseUrdfString(const std::string& xml, const std::string& sourceDir,
                       const PackagePath& packages, BaseType base, const std::string& sourceName) {
   const XmlFacts facts = checkXml(xml, sourceName);
   urdf::ModelInterfaceSharedPtr parsed;
-  try {
-    parsed = urdf::parseURDF(xml);
-  } catch (const std::exception& e) {
-    throw InputError(sourceName + ": urdfdom rejected the URDF: " + e.what());
+  std::string why;
+  {
+    UrdfdomLog log;
+    try {
+      parsed = urdf::parseURDF(xml);
+    } catch (const std::exception& e) {
+      why = e.what();
+    }
+    if (why.empty()) why = log.firstError();
   }
   if (!parsed) {
-    throw InputError(sourceName + ": urdfdom rejected the URDF (its log above names the reason)");
+    throw InputError(sourceName + ": urdfdom rejected the URDF: " +
+                     (why.empty() ? std::string("no reason given") : why));
   }
   return Builder(sourceName, sourceDir, packages).build(*parsed, facts, base);
 }
 
 Model loadUrdf(const std::string& path, const PackagePath& packages, BaseType base) {
   std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError("URDF file '" + path + "' is a directory");
   if (!fs::is_regular_file(path, ec)) {
     throw InputError("URDF file '" + path + "' does not exist");
   }
