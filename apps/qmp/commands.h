@@ -53,6 +53,14 @@ struct BenchArgs {
   std::vector<std::string> params;  ///< "KEY=VALUE", for qmp
 };
 
+/// `qmp check PROBLEM PATH.json`: re-check a saved path.
+struct CheckArgs {
+  std::string problem;
+  std::string path;                      ///< the JSON written by `qmp plan`
+  std::optional<double> step;            ///< metres; default: the certificate's
+  std::vector<std::string> packagePath;  ///< --package-path folders
+};
+
 /// @throws InputError for a malformed "KEY=VALUE" or a key given twice.
 std::map<std::string, std::string> parseParams(const std::vector<std::string>& params);
 
@@ -60,5 +68,7 @@ int runPlan(const PlanArgs& args);
 /// Returns 0 once the levels are printed.
 int runLevels(const LevelsArgs& args);
 int runBench(const BenchArgs& args);
+/// Returns 0 if the path is valid, 1 naming the first failing segment or state.
+int runCheck(const CheckArgs& args);
 
 }  // namespace qmp::cli

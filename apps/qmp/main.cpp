@@ -8,8 +8,10 @@
 //                     [--log FILE.log] [--json FILE.json] [--db FILE.db]
 //                     [--plot FILE.svg] [--simplify] [--quiet] [--param KEY=VALUE ...]
 //   qmp view RESULT.json [-o view.html] [--problem PROBLEM]
+//   qmp check PROBLEM PATH.json [--step METRES] [--package-path DIR ...]
 //
-// Exit codes: 0 solved and certified (bench: finished), 1 not solved,
+// Exit codes: 0 solved and certified (bench: finished; check: valid), 1 not
+// solved (check: invalid, naming the first failing segment),
 // 2 bad arguments or bad input, 3 an internal error.
 #include <cmath>
 #include <exception>
@@ -169,6 +171,23 @@ int main(int argc, char** argv) {
   viewCmd->add_option("-o,--output", viewOut, "The HTML file to write")->capture_default_str();
   viewCmd->add_option("--problem", viewProblem, "The problem file, if not the one RESULT names");
 
+  qmp::cli::CheckArgs check;
+  double checkStep = 0.0;
+  CLI::App* checkCmd = app.add_subcommand(
+      "check", "Re-check a saved path: start, goal, bounds, and every segment at a fine step");
+  checkCmd->add_option("PROBLEM", check.problem, problemHelp + ", or a problem file")->required();
+  checkCmd->add_option("PATH", check.path, "The JSON written by 'qmp plan'")->required();
+  CLI::Option* checkStepOpt =
+      checkCmd
+          ->add_option("--step", checkStep,
+                       "Largest robot-point displacement between checked states, metres "
+                       "(default: the problem's certification step)")
+          ->check(CLI::PositiveNumber);
+  checkCmd
+      ->add_option("--package-path", check.packagePath,
+                   "A folder searched for package:// URIs, repeatable")
+      ->check(CLI::ExistingDirectory);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -191,7 +210,10 @@ int main(int argc, char** argv) {
     ompl::RNG::setSeed(qmp::problem::omplSeed(benchSeed));
   }
 
+  if (checkStepOpt->count() > 0) check.step = checkStep;
+
   try {
+    if (checkCmd->parsed()) return qmp::cli::runCheck(check);
     if (viewCmd->parsed()) return qmp::cli::runView(viewResult, viewOut, viewProblem);
     if (levelsCmd->parsed()) return qmp::cli::runLevels(levels);
     return planCmd->parsed() ? qmp::cli::runPlan(plan) : qmp::cli::runBench(bench);

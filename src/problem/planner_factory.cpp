@@ -20,8 +20,8 @@
 #include <ompl/util/Exception.h>
 
 #include "qmp/error.h"
-#include "qmp/problem/limits.h"
 #include "qmp/planners/qmp.h"
+#include "qmp/problem/limits.h"
 #include "qmp/spaces/quotient_space.h"
 
 namespace qmp::problem {

@@ -136,7 +136,8 @@ class CfgReader {
     p = p.lexically_normal();
     std::error_code ec;
     if (!fs::is_regular_file(p, ec)) {
-      if (fs::is_directory(p, ec)) fail(e.line, "[problem] " + key + ": is a directory: " + p.string());
+      if (fs::is_directory(p, ec))
+        fail(e.line, "[problem] " + key + ": is a directory: " + p.string());
       fail(e.line, "[problem] " + key + ": file not found: " + p.string());
     }
     return p.string();

@@ -35,8 +35,9 @@ class Reader {
     srdf.sourcePath = source_;
     const char* robotName = robot->Attribute("name");
     if (robotName != nullptr && !model_.name.empty() && model_.name != robotName) {
-      throw InputError(source_ + ": <robot name> is '" + robotName + "', but the URDF's robot is '" +
-                       model_.name + "': the SRDF is for another robot");
+      throw InputError(source_ + ": <robot name> is '" + robotName +
+                       "', but the URDF's robot is '" + model_.name +
+                       "': the SRDF is for another robot");
     }
     for (const auto* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
       const std::string tag = e->Name();

@@ -1,6 +1,9 @@
 #include "qmp/robot/urdf.h"
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -9,6 +12,7 @@
 #include <sstream>
 #include <system_error>
 #include <utility>
+#include <vector>
 
 #include <console_bridge/console.h>
 #include <tinyxml2.h>
@@ -39,6 +43,24 @@ std::string where(const std::string& source, const tinyxml2::XMLElement* e) {
   return source + " (line " + std::to_string(e->GetLineNum()) + ")";
 }
 
+/// The attributes of `e` that are given must be finite numbers (urdfdom
+/// reads "nan" and "inf" as values, or rejects them without the joint).
+void checkNumbers(const tinyxml2::XMLElement* e, const std::string& here,
+                  const std::vector<const char*>& names) {
+  if (e == nullptr) return;
+  for (const char* name : names) {
+    const char* text = e->Attribute(name);
+    if (text == nullptr) continue;
+    char* end = nullptr;
+    const double value = std::strtod(text, &end);
+    while (end != nullptr && std::isspace(static_cast<unsigned char>(*end))) ++end;
+    if (end == text || end == nullptr || *end != '\0' || !std::isfinite(value)) {
+      throw InputError(here + ": <" + e->Name() + "> " + name + " '" + text +
+                       "' is not a finite number");
+    }
+  }
+}
+
 XmlFacts checkXml(const std::string& xml, const std::string& source) {
   tinyxml2::XMLDocument doc;
   if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
@@ -67,14 +89,6 @@ XmlFacts checkXml(const std::string& xml, const std::string& source) {
                        attr(j, "name") + "'; a URDF must be a tree");
     }
   }
-  std::vector<std::string> roots;
-  for (const std::string& l : links) {
-    if (children.count(l) == 0) roots.push_back(l);
-  }
-  if (roots.size() > 1) {
-    throw InputError(source + ": links '" + roots[0] + "' and '" + roots[1] +
-                     "' both have no parent joint; a URDF must have one root link");
-  }
   static const std::set<std::string> kMovable{"revolute", "continuous", "prismatic"};
   XmlFacts facts;
   for (const auto* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
@@ -101,9 +115,18 @@ XmlFacts checkXml(const std::string& xml, const std::string& source) {
     if ((type == "revolute" || type == "prismatic") && !j->FirstChildElement("limit")) {
       throw InputError(here + " (" + type + ") has no <limit>");
     }
+    checkNumbers(j->FirstChildElement("limit"), here, {"lower", "upper", "effort", "velocity"});
     if (!facts.jointOrder.emplace(name, static_cast<int>(facts.jointOrder.size())).second) {
       throw InputError(here + " is declared twice");
     }
+  }
+  std::vector<std::string> roots;
+  for (const std::string& l : links) {
+    if (children.count(l) == 0) roots.push_back(l);
+  }
+  if (roots.size() > 1) {
+    throw InputError(source + ": links '" + roots[0] + "' and '" + roots[1] +
+                     "' both have no parent joint; a URDF must have one root link");
   }
   return facts;
 }

@@ -98,9 +98,9 @@ TEST_F(Cli, ANonNumericRunCountExitsWith2AndNamesTheOption) {
   EXPECT_NE(r.err.find("abc"), std::string::npos) << r.err;
 }
 
-TEST_F(Cli, ZeroRunsAndSeedZeroExitWith2) {
+TEST_F(Cli, ZeroRunsExitWith2AndSeedZeroIsAccepted) {
   EXPECT_EQ(qmp("bench builtin:hypercube-4 --runs 0").exitCode, 2);
-  EXPECT_EQ(qmp("plan builtin:hypercube-4 --seed 0").exitCode, 2);
+  EXPECT_EQ(qmp("plan builtin:hypercube-4 --seed 0 --quiet").exitCode, 0);
 }
 
 TEST_F(Cli, AnUnknownBuiltinExitsWith2AndNamesIt) {

@@ -394,6 +394,59 @@ TEST(ProblemYamlErrors, NegativeSeedIsRejected) {
   EXPECT_HAS(yamlError(path), "planner.seed: expected a whole number");
 }
 
+TEST(ProblemYaml, SeedZeroAndTheLargestSeedAndTimeLimitAreAccepted) {
+  const ProblemSpec spec = loadProblemYaml(
+      writeProblem(fixedRobot() + fixedStates() + "planner: {seed: 0, time_limit: 1e7}\n"));
+  EXPECT_EQ(spec.planner.seed, std::optional<std::uint64_t>(0));
+  EXPECT_DOUBLE_EQ(spec.planner.timeLimit, 1e7);
+  EXPECT_EQ(
+      loadProblemYaml(
+          writeProblem(fixedRobot() + fixedStates() + "planner: {seed: 4294967295}\n", "max.yaml"))
+          .planner.seed,
+      std::optional<std::uint64_t>(4294967295u));
+}
+
+TEST(ProblemYamlErrors, SeedAndTimeLimitBeyondTheirLargestValuesAreRejected) {
+  expectOneLineNaming(
+      yamlError(writeProblem(fixedRobot() + fixedStates() + "planner: {seed: 4294967296}\n")),
+      "planner.seed: expected a whole number from 0 to 4294967295");
+  expectOneLineNaming(
+      yamlError(
+          writeProblem(fixedRobot() + fixedStates() + "planner: {time_limit: 1e10}\n", "t.yaml")),
+      "planner.time_limit: at most 1e7 seconds");
+}
+
+TEST(ProblemYamlErrors, NamesThatAreNotUtf8AreRejectedButPathsMayHoldAnyBytes) {
+  expectOneLineNaming(yamlError(writeProblem("name: \"a\xff\"\n" + fixedRobot() + fixedStates())),
+                      "problem.yaml:1:7: name: not valid UTF-8");
+  // An overlong encoding and a lone continuation byte are not UTF-8 either.
+  expectOneLineNaming(
+      yamlError(
+          writeProblem(fixedRobot() + fixedStates() + "planner: {name: \"\xc0\xaf\"}\n", "o.yaml")),
+      "planner.name: not valid UTF-8");
+  const std::string odd = writeProblem(fixedRobot() + fixedStates(), "odd\x80\xfe.yaml");
+  const ProblemSpec spec = loadProblemYaml(odd);
+  EXPECT_EQ(spec.name, "odd\xEF\xBF\xBD\xEF\xBF\xBD");
+  EXPECT_EQ(spec.sourcePath, odd);
+  const ProblemSpec named = loadProblemYaml(writeProblem(
+      "name: \"caf\xc3\xa9 \xe2\x86\x92\"\n" + fixedRobot() + fixedStates(), "u.yaml"));
+  EXPECT_EQ(named.name, "caf\xc3\xa9 \xe2\x86\x92");
+}
+
+TEST(ProblemYamlErrors, ADirectoryWhereAFileBelongsIsNamedAsOne) {
+  const std::string path = writeProblem(fixedRobot() + fixedStates());
+  const std::string folder = fs::path(path).parent_path().string();
+  expectOneLineNaming(yamlError(folder), "is a directory");
+  const std::string text = "robot:\n  urdf: " + folder + "\n" + fixedStates();
+  expectOneLineNaming(yamlError(writeProblem(text, "d.yaml")), "robot.urdf: is a directory");
+}
+
+TEST(ProblemCfgErrors, ANameThatIsNotUtf8NamesItsLine) {
+  const std::string robot = "[problem]\nrobot=" + kData + "meshes/robot.stl\n";
+  EXPECT_HAS(cfgError(writeProblem(robot + "name=\xff\n", "n.cfg")),
+             "n.cfg:3: [problem] name: not valid UTF-8");
+}
+
 TEST(ProblemCfg, ThreeDimensionalFileParsesWithAxisAngleRotations) {
   const ProblemSpec spec = loadProblemCfg(kData + "se3.cfg");
   EXPECT_TRUE(spec.fromCfg);

@@ -108,13 +108,28 @@ TEST(SrdfErrors, AMissingFileIsNamed) {
   }
 }
 
-TEST(Srdf, ARobotNameThatDiffersFromTheUrdfIsAWarning) {
+TEST(SrdfErrors, ARobotNameThatDiffersFromTheUrdfIsAnErrorNamingBoth) {
   const Model m = parseUrdfString(kTwoLinks, ".", PackagePath{});
-  const Srdf s = parseSrdfString(
-      "<robot name='other'><disable_collisions link1='a' link2='b'/></robot>", m, "r.srdf");
-  EXPECT_EQ(s.disabledCollisions.size(), 1u);
-  ASSERT_EQ(s.warnings.size(), 1u);
-  EXPECT_NE(s.warnings[0].find("'other'"), std::string::npos);
+  try {
+    parseSrdfString("<robot name='other'><disable_collisions link1='a' link2='b'/></robot>", m,
+                    "r.srdf");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.rfind("r.srdf: ", 0), 0u) << msg;
+    EXPECT_NE(msg.find("'other'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("'" + m.name + "'"), std::string::npos) << msg;
+  }
+}
+
+TEST(SrdfErrors, ADirectoryIsNamedAsOne) {
+  const Model m = parseUrdfString(kTwoLinks, ".", PackagePath{});
+  try {
+    loadSrdf(::testing::TempDir(), m);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("is a directory"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

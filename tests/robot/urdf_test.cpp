@@ -297,6 +297,44 @@ TEST(UrdfErrors, MalformedXmlNamesTheFileAndLine) {
   EXPECT_TRUE(contains(msg, "(line 2)")) << msg;
 }
 
+TEST(UrdfErrors, NoLinksANanLimitOrAnUrdfdomRejectionIsOneLineWithNothingLogged) {
+  const std::string joint =
+      "<link name='a'/><link name='b'/><joint name='j' type='revolute'><parent link='a'/>"
+      "<child link='b'/><axis xyz='0 0 1'/><limit lower='LOWER' upper='1' effort='1' "
+      "velocity='1'/></joint>";
+  auto withLower = [&](const std::string& lower) {
+    std::string text = joint;
+    return "<robot name='r'>" + text.replace(text.find("LOWER"), 5, lower) + "</robot>";
+  };
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"<robot name='r'></robot>", "no <link>"},
+      {withLower("nan"), "joint 'j': <limit> lower 'nan' is not a finite number"},
+      {withLower("-inf"), "joint 'j': <limit> lower '-inf' is not a finite number"},
+      {withLower("low"), "joint 'j': <limit> lower 'low' is not a finite number"},
+      // Past qmp's own checks, rejected by urdfdom: its reason, not its log.
+      {"<robot name='r'><link name='a'/><link name='b'/><joint name='j' type='continuous'>"
+       "<parent link='a'/><child link='b'/><axis xyz='0 0'/></joint></robot>",
+       "r.urdf: urdfdom rejected the URDF: Malformed axis element for joint [j]"},
+  };
+  for (const auto& [xml, expected] : cases) {
+    ::testing::internal::CaptureStderr();
+    ::testing::internal::CaptureStdout();
+    const std::string msg = messageOf(
+        [&xml = xml] { parseUrdfString(xml, ".", PackagePath{}, BaseType::Fixed, "r.urdf"); });
+    const std::string err = ::testing::internal::GetCapturedStderr();
+    const std::string out = ::testing::internal::GetCapturedStdout();
+    EXPECT_TRUE(contains(msg, expected)) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    EXPECT_TRUE(err.empty()) << err;
+    EXPECT_TRUE(out.empty()) << out;
+  }
+}
+
+TEST(UrdfErrors, ADirectoryIsNamedAsOne) {
+  const std::string msg = messageOf([] { loadUrdf(::testing::TempDir(), PackagePath{}); });
+  EXPECT_TRUE(contains(msg, "is a directory")) << msg;
+}
+
 TEST(UrdfErrors, FloatingAndPlanarJointsAreRejectedBecauseTheProblemGivesTheBase) {
   for (const std::string type : {"floating", "planar"}) {
     const std::string xml =
