@@ -11,6 +11,7 @@ endif()
 
 option(QMP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(QMP_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(QMP_FUZZ "Build the libFuzzer harnesses of fuzz/ (needs clang)" OFF)
 
 add_compile_options(-Wall -Wextra)
 if(QMP_SANITIZE)
@@ -52,6 +53,14 @@ include(cmake/Viewer.cmake)
 find_package(benchmark QUIET)
 if(benchmark_FOUND)
   add_subdirectory(bench)
+endif()
+
+if(QMP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "QMP_FUZZ needs clang (libFuzzer): configure with "
+                        "-DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_subdirectory(fuzz)
 endif()
 
 if(QMP_BUILD_TESTS)
