@@ -17,3 +17,6 @@ $SUDO apt-get install -y --no-install-recommends \
 if ! command -v npm > /dev/null; then
   $SUDO apt-get install -y --no-install-recommends nodejs npm
 fi
+# The fuzz harnesses (scripts/fuzz.sh) need clang with libFuzzer and the
+# sanitizer runtimes.
+$SUDO apt-get install -y --no-install-recommends clang libclang-rt-14-dev

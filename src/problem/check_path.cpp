@@ -60,6 +60,40 @@ double intervals(const ob::SpaceInformation& si,
   return std::max(1.0, std::ceil(extent / step));
 }
 
+/// Checks segment i of `states`, its end state first (a waypoint moved
+/// into an obstacle is named as such), then the states between; false
+/// with `check` telling why if one fails.
+bool checkSegment(const ob::SpaceInformation& si,
+                  const collision::DisplacementMotionValidator* validator,
+                  const std::vector<ob::ScopedState<>>& states, std::size_t i, ob::State* between,
+                  PathCheck& check) {
+  const ob::State *a = states[i].get(), *b = states[i + 1].get();
+  const double n = intervals(si, validator, check.step, a, b);
+  const std::string segment = "segment " + std::to_string(i) + " (state " + std::to_string(i) +
+                              " -> " + std::to_string(i + 1) + ")";
+  check.segment = static_cast<int>(i);
+  if (n > kMaxChecksPerSegment) {
+    check.reason = segment + " needs more than " + number(kMaxChecksPerSegment) +
+                   " checks at this step; give a larger --step";
+    return false;
+  }
+  ++check.checks;
+  if (const std::string why = stateFault(si, b); !why.empty()) {
+    check.state = static_cast<int>(i + 1);
+    check.reason = segment + ": state " + std::to_string(i + 1) + " is " + why;
+    return false;
+  }
+  for (double k = 1.0; k < n; k += 1.0) {
+    si.getStateSpace()->interpolate(a, b, k / n, between);
+    ++check.checks;
+    if (const std::string why = stateFault(si, between); !why.empty()) {
+      check.reason = segment + " is " + why + " at fraction " + number(k / n) + " of its length";
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 std::vector<std::vector<double>> readSavedPath(const std::string& path, std::size_t dimension) {
@@ -149,31 +183,7 @@ PathCheck checkPath(const Problem& problem, const std::vector<std::vector<double
   }
   ob::ScopedState<> between(si);
   for (std::size_t i = 0; i + 1 < states.size(); ++i) {
-    const ob::State *a = states[i].get(), *b = states[i + 1].get();
-    const double n = intervals(*si, validator.get(), check.step, a, b);
-    const std::string segment = "segment " + std::to_string(i) + " (state " + std::to_string(i) +
-                                " -> " + std::to_string(i + 1) + ")";
-    check.segment = static_cast<int>(i);
-    if (n > kMaxChecksPerSegment) {
-      check.reason = segment + " needs more than " + number(kMaxChecksPerSegment) +
-                     " checks at this step; give a larger --step";
-      return check;
-    }
-    // The end state first: a waypoint moved into an obstacle is named as such.
-    ++check.checks;
-    if (const std::string why = stateFault(*si, b); !why.empty()) {
-      check.state = static_cast<int>(i + 1);
-      check.reason = segment + ": state " + std::to_string(i + 1) + " is " + why;
-      return check;
-    }
-    for (double k = 1.0; k < n; k += 1.0) {
-      si->getStateSpace()->interpolate(a, b, k / n, between.get());
-      ++check.checks;
-      if (const std::string why = stateFault(*si, between.get()); !why.empty()) {
-        check.reason = segment + " is " + why + " at fraction " + number(k / n) + " of its length";
-        return check;
-      }
-    }
+    if (!checkSegment(*si, validator.get(), states, i, between.get(), check)) return check;
   }
   check.segment = -1;
   check.valid = true;
