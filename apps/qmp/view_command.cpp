@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "output_file.h"
 #include "qmp/error.h"
 #include "qmp/markup.h"
 #include "qmp/problem/build.h"
@@ -72,9 +73,7 @@ void writePage(const problem::Problem& problem, const json& result, const std::s
       fillTemplate(viewerPageTemplate(), {"@QMP_TITLE@", "@QMP_DATA@", "@QMP_SCRIPT@"},
                    {escapeMarkup(title), scriptSafeJson(data), viewerScript()});
 
-  std::ofstream file(outHtml, std::ios::binary);
-  if (!file || !(file << page << std::flush))
-    throw InputError("cannot write the page to '" + outHtml + "'");
+  OutputFile(outHtml, "the page").commit(page);
 }
 
 /// The problem file a result names: `problem_file`, else `problem`, each
