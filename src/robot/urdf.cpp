@@ -61,6 +61,36 @@ void checkNumbers(const tinyxml2::XMLElement* e, const std::string& here,
   }
 }
 
+/// One root link, and every link reached from it: a joint whose parent is
+/// its own child, or a loop of joints, is rejected here, before urdfdom
+/// (which builds the loop out of shared pointers and leaks it).
+void checkTree(const tinyxml2::XMLElement* robot, const std::set<std::string>& links,
+               const std::string& source) {
+  std::map<std::string, std::pair<std::string, std::string>> parentOf;  // link -> (parent, joint)
+  for (const auto* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    parentOf[attr(j->FirstChildElement("child"), "link")] = {
+        attr(j->FirstChildElement("parent"), "link"), attr(j, "name")};
+  }
+  std::vector<std::string> roots;
+  for (const std::string& l : links) {
+    if (parentOf.count(l) == 0) roots.push_back(l);
+  }
+  if (roots.size() > 1) {
+    throw InputError(source + ": links '" + roots[0] + "' and '" + roots[1] +
+                     "' both have no parent joint; a URDF must have one root link");
+  }
+  for (const std::string& l : links) {
+    std::string at = l;
+    for (std::size_t steps = 0; parentOf.count(at) != 0; ++steps) {
+      if (steps >= links.size()) {
+        throw InputError(source + ": joint '" + parentOf.at(l).second + "' of link '" + l +
+                         "' is on a loop of joints; a URDF must be a tree");
+      }
+      at = parentOf.at(at).first;
+    }
+  }
+}
+
 XmlFacts checkXml(const std::string& xml, const std::string& source) {
   tinyxml2::XMLDocument doc;
   if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
@@ -120,14 +150,7 @@ XmlFacts checkXml(const std::string& xml, const std::string& source) {
       throw InputError(here + " is declared twice");
     }
   }
-  std::vector<std::string> roots;
-  for (const std::string& l : links) {
-    if (children.count(l) == 0) roots.push_back(l);
-  }
-  if (roots.size() > 1) {
-    throw InputError(source + ": links '" + roots[0] + "' and '" + roots[1] +
-                     "' both have no parent joint; a URDF must have one root link");
-  }
+  checkTree(robot, links, source);
   return facts;
 }
 

@@ -330,6 +330,24 @@ TEST(UrdfErrors, NoLinksANanLimitOrAnUrdfdomRejectionIsOneLineWithNothingLogged)
   }
 }
 
+TEST(UrdfErrors, AJointThatIsItsOwnParentOrALoopOfJointsIsRejected) {
+  const std::string links = "<link name='a'/><link name='b'/><link name='c'/>";
+  auto joint = [](const std::string& name, const std::string& parent, const std::string& child) {
+    return "<joint name='" + name + "' type='fixed'><parent link='" + parent + "'/><child link='" +
+           child + "'/></joint>";
+  };
+  const std::string self =
+      "<robot name='r'>" + links + joint("ab", "a", "b") + joint("cc", "c", "c") + "</robot>";
+  const std::string loop = "<robot name='r'>" + links + "<link name='d'/>" + joint("ab", "a", "b") +
+                           joint("cd", "c", "d") + joint("dc", "d", "c") + "</robot>";
+  for (const std::string& xml : {self, loop}) {
+    const std::string msg =
+        messageOf([&xml] { parseUrdfString(xml, ".", PackagePath{}, BaseType::Fixed, "r.urdf"); });
+    EXPECT_TRUE(contains(msg, "r.urdf: joint '")) << msg;
+    EXPECT_TRUE(contains(msg, "is on a loop of joints; a URDF must be a tree")) << msg;
+  }
+}
+
 TEST(UrdfErrors, ADirectoryIsNamedAsOne) {
   const std::string msg = messageOf([] { loadUrdf(::testing::TempDir(), PackagePath{}); });
   EXPECT_TRUE(contains(msg, "is a directory")) << msg;
