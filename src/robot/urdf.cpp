@@ -217,6 +217,15 @@ class Builder {
                                                         : std::string());
       }
       std::vector<urdf::JointSharedPtr> children = link->child_joints;
+      for (const auto& joint : children) {
+        // urdfdom reads XML with another parser, which can read a name
+        // differently (a bare '&' in it, say) from qmp's check.
+        if (facts.jointOrder.count(joint->name) == 0) {
+          throw InputError(source_ + ": joint '" + joint->name +
+                           "' is read differently by urdfdom and by qmp's XML check (a stray "
+                           "'&' or '<' in a name?)");
+        }
+      }
       std::sort(children.begin(), children.end(), [&facts](const auto& a, const auto& b) {
         return facts.jointOrder.at(a->name) < facts.jointOrder.at(b->name);
       });

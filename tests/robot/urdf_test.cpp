@@ -348,6 +348,17 @@ TEST(UrdfErrors, AJointThatIsItsOwnParentOrALoopOfJointsIsRejected) {
   }
 }
 
+TEST(UrdfErrors, ANameThatTheTwoXmlParsersReadDifferentlyIsAnInputError) {
+  // tinyxml2 keeps a bare '&'; urdfdom's TinyXML reads another name.
+  const std::string xml =
+      "<robot name='r'><link name='a'/><link name='b'/><joint name='j&k' type='fixed'>"
+      "<parent link='a'/><child link='b'/></joint></robot>";
+  const std::string msg =
+      messageOf([&xml] { parseUrdfString(xml, ".", PackagePath{}, BaseType::Fixed, "r.urdf"); });
+  EXPECT_TRUE(contains(msg, "r.urdf: ")) << msg;
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+}
+
 TEST(UrdfErrors, ADirectoryIsNamedAsOne) {
   const std::string msg = messageOf([] { loadUrdf(::testing::TempDir(), PackagePath{}); });
   EXPECT_TRUE(contains(msg, "is a directory")) << msg;
