@@ -76,6 +76,14 @@ struct CampaignArgs {
   bool quiet{false};
 };
 
+/// `qmp check PROBLEM PATH.json`: re-check a saved path.
+struct CheckArgs {
+  std::string problem;
+  std::string path;                      ///< the JSON written by `qmp plan`
+  std::optional<double> step;            ///< metres; default: the certificate's
+  std::vector<std::string> packagePath;  ///< --package-path folders
+};
+
 /// @throws InputError for a malformed "KEY=VALUE" or a key given twice.
 std::map<std::string, std::string> parseParams(const std::vector<std::string>& params);
 
@@ -85,5 +93,7 @@ int runLevels(const LevelsArgs& args);
 int runBench(const BenchArgs& args);
 int runMerge(const MergeArgs& args);
 int runCampaign(const CampaignArgs& args);
+/// Returns 0 if the path is valid, 1 naming the first failing segment or state.
+int runCheck(const CheckArgs& args);
 
 }  // namespace qmp::cli

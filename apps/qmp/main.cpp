@@ -11,8 +11,10 @@
 //   qmp merge LOG... [--log FILE.log] [--json FILE.json] [--db FILE.db] [--plot FILE.svg]
 //   qmp campaign FILE.yaml (--local | --slurm) [--jobs N] [--out DIR]
 //   qmp view RESULT.json [-o view.html] [--problem PROBLEM]
+//   qmp check PROBLEM PATH.json [--step METRES] [--package-path DIR ...]
 //
-// Exit codes: 0 solved and certified (bench: finished), 1 not solved,
+// Exit codes: 0 solved and certified (bench: finished; check: valid), 1 not
+// solved (check: invalid, naming the first failing segment),
 // 2 bad arguments or bad input, 3 an internal error.
 #include <cmath>
 #include <exception>
@@ -26,6 +28,7 @@
 
 #include "commands.h"
 #include "qmp/error.h"
+#include "qmp/problem/limits.h"
 #include "qmp/problem/planner_factory.h"
 #include "qmp/version.h"
 #include "view.h"
@@ -43,36 +46,45 @@ std::string plannerList() {
 }
 
 /// Plain-worded checks: CLI11's PositiveNumber prints the range of a double.
-const CLI::Validator kPositiveInteger(
-    [](std::string& value) -> std::string {
-      constexpr unsigned long long kMax = std::numeric_limits<unsigned>::max();
-      const bool digits = !value.empty() && value.size() <= 10 &&
-                          value.find_first_not_of("0123456789") == std::string::npos;
-      if (digits) {
-        const unsigned long long n = std::stoull(value);
-        if (n >= 1 && n <= kMax) return {};
-      }
-      return "must be an integer from 1 to " + std::to_string(kMax) + ", got '" + value + "'";
-    },
-    "POSITIVE INTEGER");
+/// Whole numbers from `min` to 2^32 - 1.
+CLI::Validator wholeNumber(unsigned long long min, const std::string& description) {
+  return CLI::Validator(
+      [min](std::string& value) -> std::string {
+        constexpr unsigned long long kMax = std::numeric_limits<unsigned>::max();
+        const bool digits = !value.empty() && value.size() <= 10 &&
+                            value.find_first_not_of("0123456789") == std::string::npos;
+        if (digits) {
+          const unsigned long long n = std::stoull(value);
+          if (n >= min && n <= kMax) return {};
+        }
+        return "must be an integer from " + std::to_string(min) + " to " + std::to_string(kMax) +
+               ", got '" + value + "'";
+      },
+      description);
+}
+
+const CLI::Validator kPositiveInteger = wholeNumber(1, "POSITIVE INTEGER");
+const CLI::Validator kSeedValue = wholeNumber(0, "SEED");
 
 const CLI::Validator kPositiveSeconds(
     [](std::string& value) -> std::string {
       try {
         std::size_t used = 0;
         const double seconds = std::stod(value, &used);
-        if (used == value.size() && seconds > 0.0 && std::isfinite(seconds)) return {};
+        if (used == value.size() && seconds > 0.0 && seconds <= qmp::problem::kMaxTimeLimit)
+          return {};
       } catch (const std::exception&) {
       }
-      return "must be a positive number of seconds, got '" + value + "'";
+      return "must be a positive number of seconds, at most 1e7, got '" + value + "'";
     },
     "SECONDS");
 
 CLI::Option* addSeed(CLI::App& cmd, unsigned& seed) {
   return cmd
       .add_option("--seed", seed,
-                  "Seed of OMPL's random numbers, for reproducible runs (default: random)")
-      ->check(kPositiveInteger);
+                  "Seed of OMPL's random numbers, 0 to 4294967295, for reproducible runs "
+                  "(default: random)")
+      ->check(kSeedValue);
 }
 
 }  // namespace
@@ -115,15 +127,19 @@ int main(int argc, char** argv) {
   planCmd->add_flag("--no-simplify", planNoSimplify,
                     "Keep the raw certified path (default: shorten it with OMPL's "
                     "PathSimplifier and certify it again)");
-  planCmd->add_option("--package-path", plan.packagePath,
-                      "A folder searched for package:// URIs, repeatable");
+  planCmd
+      ->add_option("--package-path", plan.packagePath,
+                   "A folder searched for package:// URIs, repeatable")
+      ->check(CLI::ExistingDirectory);
 
   qmp::cli::LevelsArgs levels;
   CLI::App* levelsCmd = app.add_subcommand(
       "levels", "Print a problem's levels, their spaces and the nesting check, without planning");
   levelsCmd->add_option("PROBLEM", levels.problem, problemHelp + ", or a problem file")->required();
-  levelsCmd->add_option("--package-path", levels.packagePath,
-                        "A folder searched for package:// URIs, repeatable");
+  levelsCmd
+      ->add_option("--package-path", levels.packagePath,
+                   "A folder searched for package:// URIs, repeatable")
+      ->check(CLI::ExistingDirectory);
 
   qmp::cli::BenchArgs bench;
   unsigned benchSeed = 0;
@@ -202,6 +218,23 @@ int main(int argc, char** argv) {
   viewCmd->add_option("-o,--output", viewOut, "The HTML file to write")->capture_default_str();
   viewCmd->add_option("--problem", viewProblem, "The problem file, if not the one RESULT names");
 
+  qmp::cli::CheckArgs check;
+  double checkStep = 0.0;
+  CLI::App* checkCmd = app.add_subcommand(
+      "check", "Re-check a saved path: start, goal, bounds, and every segment at a fine step");
+  checkCmd->add_option("PROBLEM", check.problem, problemHelp + ", or a problem file")->required();
+  checkCmd->add_option("PATH", check.path, "The JSON written by 'qmp plan'")->required();
+  CLI::Option* checkStepOpt =
+      checkCmd
+          ->add_option("--step", checkStep,
+                       "Largest robot-point displacement between checked states, metres "
+                       "(default: the problem's certification step)")
+          ->check(CLI::PositiveNumber);
+  checkCmd
+      ->add_option("--package-path", check.packagePath,
+                   "A folder searched for package:// URIs, repeatable")
+      ->check(CLI::ExistingDirectory);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -217,14 +250,17 @@ int main(int argc, char** argv) {
   if (planTimeOpt->count() > 0) plan.timeLimit = planTimeLimit;
   if (planCmd->parsed() && planSeedOpt->count() > 0) {
     plan.seed = planSeed;
-    ompl::RNG::setSeed(planSeed);
+    ompl::RNG::setSeed(qmp::problem::omplSeed(planSeed));
   }
   if (benchCmd->parsed() && benchSeedOpt->count() > 0) {
     bench.seed = benchSeed;
-    ompl::RNG::setSeed(benchSeed);
+    ompl::RNG::setSeed(qmp::problem::omplSeed(benchSeed));
   }
 
+  if (checkStepOpt->count() > 0) check.step = checkStep;
+
   try {
+    if (checkCmd->parsed()) return qmp::cli::runCheck(check);
     if (viewCmd->parsed()) return qmp::cli::runView(viewResult, viewOut, viewProblem);
     if (levelsCmd->parsed()) return qmp::cli::runLevels(levels);
     if (mergeCmd->parsed()) return qmp::cli::runMerge(merge);

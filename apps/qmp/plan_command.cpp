@@ -13,6 +13,7 @@
 
 #include "commands.h"
 #include "load_problem.h"
+#include "output_file.h"
 #include "qmp/error.h"
 #include "qmp/problem/plan.h"
 #include "view.h"
@@ -117,17 +118,14 @@ int runPlan(const PlanArgs& args) {
   const problem::PlanRequest request = requestOf(args);
 
   // Opened before planning, so that a bad path fails before a long run.
-  std::ofstream file;
-  if (!args.output.empty()) {
-    file.open(args.output);
-    if (!file) throw InputError("cannot write the path to '" + args.output + "'");
-  }
+  std::optional<OutputFile> file;
+  if (!args.output.empty()) file.emplace(args.output, "the path");
   if (!args.view.empty()) requireViewer(&problem);
   const problem::PlanResult out = problem::plan(problem, request);
   json doc = toJson(problem, out);
   if (args.roadmap) addRoadmaps(doc, *out.plannerObject, problem);
-  if (file.is_open() && !(file << doc.dump(2) << '\n' << std::flush))
-    throw InputError("cannot write the path to '" + args.output + "'");
+  // Names with bytes that are not UTF-8 (a file name) are written with U+FFFD.
+  if (file) file->commit(doc.dump(2, ' ', false, json::error_handler_t::replace) + '\n');
   if (!args.view.empty()) writeViewHtml(problem, doc, args.view);
   std::cout << summaryLine(out) << std::endl;
   if (!out.simplifyNote.empty() && !args.quiet)

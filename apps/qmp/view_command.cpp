@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "output_file.h"
 #include "qmp/error.h"
 #include "qmp/markup.h"
 #include "qmp/problem/build.h"
@@ -72,9 +73,7 @@ void writePage(const problem::Problem& problem, const json& result, const std::s
       fillTemplate(viewerPageTemplate(), {"@QMP_TITLE@", "@QMP_DATA@", "@QMP_SCRIPT@"},
                    {escapeMarkup(title), scriptSafeJson(data), viewerScript()});
 
-  std::ofstream file(outHtml, std::ios::binary);
-  if (!file || !(file << page << std::flush))
-    throw InputError("cannot write the page to '" + outHtml + "'");
+  OutputFile(outHtml, "the page").commit(page);
 }
 
 /// The problem file a result names: `problem_file`, else `problem`, each
@@ -121,13 +120,16 @@ void writeViewHtml(const problem::Problem& problem, const json& result,
 
 int runView(const std::string& resultJson, const std::string& outHtml,
             const std::string& problemPath) {
+  std::error_code ec;
+  if (fs::is_directory(resultJson, ec))
+    throw InputError(resultJson + ": is a directory, not a result written by 'qmp plan'");
   requireViewer();
   std::ifstream in(resultJson, std::ios::binary);
   if (!in) throw InputError("cannot read '" + resultJson + "'");
   json result;
   try {
     result = json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     throw InputError(resultJson + ": not valid JSON: " + e.what());
   }
   if (!result.is_object()) throw InputError(resultJson + ": expected a JSON object");
@@ -139,7 +141,6 @@ int runView(const std::string& resultJson, const std::string& outHtml,
   const problem::Problem problem = problem::loadProblemFile(problemFile, options);
   writePage(problem, result, fs::path(resultJson).filename().string(), outHtml);
 
-  std::error_code ec;
   const auto bytes = fs::file_size(outHtml, ec);
   std::ostringstream line;
   line << "qmp view: wrote " << outHtml;

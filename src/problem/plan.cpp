@@ -19,6 +19,7 @@
 #include "periodic_reporter.h"
 #include "qmp/error.h"
 #include "qmp/planners/qmp.h"
+#include "qmp/problem/limits.h"
 #include "qmp/problem/planner_factory.h"
 #include "qmp/problem/state_check.h"
 
@@ -72,7 +73,7 @@ class SeededSimplifier : public og::PathSimplifier {
  public:
   SeededSimplifier(const ob::SpaceInformationPtr& si, std::optional<std::uint64_t> seed)
       : og::PathSimplifier(si) {
-    if (seed) rng_.setLocalSeed(static_cast<std::uint_fast32_t>(*seed));
+    if (seed) rng_.setLocalSeed(omplSeed(*seed));
   }
 };
 

@@ -22,6 +22,7 @@
 
 #include "qmp/error.h"
 #include "qmp/planners/qmp.h"
+#include "qmp/problem/limits.h"
 #include "qmp/spaces/quotient_space.h"
 
 namespace qmp::problem {
@@ -167,7 +168,7 @@ ob::PlannerPtr makeBare(const std::string& name, const Problem& problem,
     qmp::planners::QMPSettings settings = qmp->settings();
     settings.epsilon = problem.epsilon;
     qmp->setSettings(settings);
-    if (options.seed) qmp->setSeed(*options.seed);
+    if (options.seed) qmp->setSeed(omplSeed(*options.seed));
     // QMP returns only certified paths: a segment that fails the fine
     // re-check leaves the roadmap and the search goes on.
     if (problem.certify) {

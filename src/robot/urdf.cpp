@@ -1,14 +1,20 @@
 #include "qmp/robot/urdf.h"
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <mutex>
 #include <set>
 #include <sstream>
 #include <system_error>
 #include <utility>
+#include <vector>
 
+#include <console_bridge/console.h>
 #include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -37,6 +43,54 @@ std::string where(const std::string& source, const tinyxml2::XMLElement* e) {
   return source + " (line " + std::to_string(e->GetLineNum()) + ")";
 }
 
+/// The attributes of `e` that are given must be finite numbers (urdfdom
+/// reads "nan" and "inf" as values, or rejects them without the joint).
+void checkNumbers(const tinyxml2::XMLElement* e, const std::string& here,
+                  const std::vector<const char*>& names) {
+  if (e == nullptr) return;
+  for (const char* name : names) {
+    const char* text = e->Attribute(name);
+    if (text == nullptr) continue;
+    char* end = nullptr;
+    const double value = std::strtod(text, &end);
+    while (end != nullptr && std::isspace(static_cast<unsigned char>(*end))) ++end;
+    if (end == text || end == nullptr || *end != '\0' || !std::isfinite(value)) {
+      throw InputError(here + ": <" + e->Name() + "> " + name + " '" + text +
+                       "' is not a finite number");
+    }
+  }
+}
+
+/// One root link, and every link reached from it: a joint whose parent is
+/// its own child, or a loop of joints, is rejected here, before urdfdom
+/// (which builds the loop out of shared pointers and leaks it).
+void checkTree(const tinyxml2::XMLElement* robot, const std::set<std::string>& links,
+               const std::string& source) {
+  std::map<std::string, std::pair<std::string, std::string>> parentOf;  // link -> (parent, joint)
+  for (const auto* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    parentOf[attr(j->FirstChildElement("child"), "link")] = {
+        attr(j->FirstChildElement("parent"), "link"), attr(j, "name")};
+  }
+  std::vector<std::string> roots;
+  for (const std::string& l : links) {
+    if (parentOf.count(l) == 0) roots.push_back(l);
+  }
+  if (roots.size() > 1) {
+    throw InputError(source + ": links '" + roots[0] + "' and '" + roots[1] +
+                     "' both have no parent joint; a URDF must have one root link");
+  }
+  for (const std::string& l : links) {
+    std::string at = l;
+    for (std::size_t steps = 0; parentOf.count(at) != 0; ++steps) {
+      if (steps >= links.size()) {
+        throw InputError(source + ": joint '" + parentOf.at(l).second + "' of link '" + l +
+                         "' is on a loop of joints; a URDF must be a tree");
+      }
+      at = parentOf.at(at).first;
+    }
+  }
+}
+
 XmlFacts checkXml(const std::string& xml, const std::string& source) {
   tinyxml2::XMLDocument doc;
   if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS) {
@@ -55,6 +109,7 @@ XmlFacts checkXml(const std::string& xml, const std::string& source) {
       throw InputError(where(source, l) + ": link '" + name + "' is declared twice");
     }
   }
+  if (links.empty()) throw InputError(source + ": the URDF has no <link>");
   std::set<std::string> children;
   for (const auto* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
     const auto* c = j->FirstChildElement("child");
@@ -63,14 +118,6 @@ XmlFacts checkXml(const std::string& xml, const std::string& source) {
       throw InputError(where(source, j) + ": link '" + child + "' has a second parent joint '" +
                        attr(j, "name") + "'; a URDF must be a tree");
     }
-  }
-  std::vector<std::string> roots;
-  for (const std::string& l : links) {
-    if (children.count(l) == 0) roots.push_back(l);
-  }
-  if (roots.size() > 1) {
-    throw InputError(source + ": links '" + roots[0] + "' and '" + roots[1] +
-                     "' both have no parent joint; a URDF must have one root link");
   }
   static const std::set<std::string> kMovable{"revolute", "continuous", "prismatic"};
   XmlFacts facts;
@@ -98,12 +145,40 @@ XmlFacts checkXml(const std::string& xml, const std::string& source) {
     if ((type == "revolute" || type == "prismatic") && !j->FirstChildElement("limit")) {
       throw InputError(here + " (" + type + ") has no <limit>");
     }
+    checkNumbers(j->FirstChildElement("limit"), here, {"lower", "upper", "effort", "velocity"});
     if (!facts.jointOrder.emplace(name, static_cast<int>(facts.jointOrder.size())).second) {
       throw InputError(here + " is declared twice");
     }
   }
+  checkTree(robot, links, source);
   return facts;
 }
+
+/// Keeps urdfdom's console_bridge log off the console while it parses and
+/// remembers its first error, so that the reason becomes one line of an
+/// InputError. Parses are serialised: the handler is process-wide.
+class UrdfdomLog : public console_bridge::OutputHandler {
+ public:
+  UrdfdomLog() : lock_(mutex()) { console_bridge::useOutputHandler(this); }
+  ~UrdfdomLog() override { console_bridge::restorePreviousOutputHandler(); }
+  UrdfdomLog(const UrdfdomLog&) = delete;
+  UrdfdomLog& operator=(const UrdfdomLog&) = delete;
+
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && firstError_.empty()) {
+      firstError_ = text.substr(0, text.find('\n'));
+    }
+  }
+  const std::string& firstError() const { return firstError_; }
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> lock_;
+  std::string firstError_;
+};
 
 Eigen::Isometry3d toIsometry(const urdf::Pose& p) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
@@ -142,6 +217,15 @@ class Builder {
                                                         : std::string());
       }
       std::vector<urdf::JointSharedPtr> children = link->child_joints;
+      for (const auto& joint : children) {
+        // urdfdom reads XML with another parser, which can read a name
+        // differently (a bare '&' in it, say) from qmp's check.
+        if (facts.jointOrder.count(joint->name) == 0) {
+          throw InputError(source_ + ": joint '" + joint->name +
+                           "' is read differently by urdfdom and by qmp's XML check (a stray "
+                           "'&' or '<' in a name?)");
+        }
+      }
       std::sort(children.begin(), children.end(), [&facts](const auto& a, const auto& b) {
         return facts.jointOrder.at(a->name) < facts.jointOrder.at(b->name);
       });
@@ -221,6 +305,10 @@ class Builder {
           throw InputError(here + ": " + e.what());
         }
         std::error_code ec;
+        if (fs::is_directory(g.meshPath, ec)) {
+          throw InputError(here + " '" + g.meshPath + "' is a directory (from '" + m.filename +
+                           "')");
+        }
         if (!fs::is_regular_file(g.meshPath, ec)) {
           throw InputError(here + " '" + g.meshPath + "' does not exist (from '" + m.filename +
                            "')");
@@ -329,19 +417,26 @@ Model parseUrdfString(const std::string& xml, const std::string& sourceDir,
                       const PackagePath& packages, BaseType base, const std::string& sourceName) {
   const XmlFacts facts = checkXml(xml, sourceName);
   urdf::ModelInterfaceSharedPtr parsed;
-  try {
-    parsed = urdf::parseURDF(xml);
-  } catch (const std::exception& e) {
-    throw InputError(sourceName + ": urdfdom rejected the URDF: " + e.what());
+  std::string why;
+  {
+    UrdfdomLog log;
+    try {
+      parsed = urdf::parseURDF(xml);
+    } catch (const std::exception& e) {
+      why = e.what();
+    }
+    if (why.empty()) why = log.firstError();
   }
   if (!parsed) {
-    throw InputError(sourceName + ": urdfdom rejected the URDF (its log above names the reason)");
+    throw InputError(sourceName + ": urdfdom rejected the URDF: " +
+                     (why.empty() ? std::string("no reason given") : why));
   }
   return Builder(sourceName, sourceDir, packages).build(*parsed, facts, base);
 }
 
 Model loadUrdf(const std::string& path, const PackagePath& packages, BaseType base) {
   std::error_code ec;
+  if (fs::is_directory(path, ec)) throw InputError("URDF file '" + path + "' is a directory");
   if (!fs::is_regular_file(path, ec)) {
     throw InputError("URDF file '" + path + "' does not exist");
   }

@@ -297,6 +297,73 @@ TEST(UrdfErrors, MalformedXmlNamesTheFileAndLine) {
   EXPECT_TRUE(contains(msg, "(line 2)")) << msg;
 }
 
+TEST(UrdfErrors, NoLinksANanLimitOrAnUrdfdomRejectionIsOneLineWithNothingLogged) {
+  const std::string joint =
+      "<link name='a'/><link name='b'/><joint name='j' type='revolute'><parent link='a'/>"
+      "<child link='b'/><axis xyz='0 0 1'/><limit lower='LOWER' upper='1' effort='1' "
+      "velocity='1'/></joint>";
+  auto withLower = [&](const std::string& lower) {
+    std::string text = joint;
+    return "<robot name='r'>" + text.replace(text.find("LOWER"), 5, lower) + "</robot>";
+  };
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"<robot name='r'></robot>", "no <link>"},
+      {withLower("nan"), "joint 'j': <limit> lower 'nan' is not a finite number"},
+      {withLower("-inf"), "joint 'j': <limit> lower '-inf' is not a finite number"},
+      {withLower("low"), "joint 'j': <limit> lower 'low' is not a finite number"},
+      // Past qmp's own checks, rejected by urdfdom: its reason, not its log.
+      {"<robot name='r'><link name='a'/><link name='b'/><joint name='j' type='continuous'>"
+       "<parent link='a'/><child link='b'/><axis xyz='0 0'/></joint></robot>",
+       "r.urdf: urdfdom rejected the URDF: Malformed axis element for joint [j]"},
+  };
+  for (const auto& [xml, expected] : cases) {
+    ::testing::internal::CaptureStderr();
+    ::testing::internal::CaptureStdout();
+    const std::string msg = messageOf(
+        [&xml = xml] { parseUrdfString(xml, ".", PackagePath{}, BaseType::Fixed, "r.urdf"); });
+    const std::string err = ::testing::internal::GetCapturedStderr();
+    const std::string out = ::testing::internal::GetCapturedStdout();
+    EXPECT_TRUE(contains(msg, expected)) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    EXPECT_TRUE(err.empty()) << err;
+    EXPECT_TRUE(out.empty()) << out;
+  }
+}
+
+TEST(UrdfErrors, AJointThatIsItsOwnParentOrALoopOfJointsIsRejected) {
+  const std::string links = "<link name='a'/><link name='b'/><link name='c'/>";
+  auto joint = [](const std::string& name, const std::string& parent, const std::string& child) {
+    return "<joint name='" + name + "' type='fixed'><parent link='" + parent + "'/><child link='" +
+           child + "'/></joint>";
+  };
+  const std::string self =
+      "<robot name='r'>" + links + joint("ab", "a", "b") + joint("cc", "c", "c") + "</robot>";
+  const std::string loop = "<robot name='r'>" + links + "<link name='d'/>" + joint("ab", "a", "b") +
+                           joint("cd", "c", "d") + joint("dc", "d", "c") + "</robot>";
+  for (const std::string& xml : {self, loop}) {
+    const std::string msg =
+        messageOf([&xml] { parseUrdfString(xml, ".", PackagePath{}, BaseType::Fixed, "r.urdf"); });
+    EXPECT_TRUE(contains(msg, "r.urdf: joint '")) << msg;
+    EXPECT_TRUE(contains(msg, "is on a loop of joints; a URDF must be a tree")) << msg;
+  }
+}
+
+TEST(UrdfErrors, ANameThatTheTwoXmlParsersReadDifferentlyIsAnInputError) {
+  // tinyxml2 keeps a bare '&'; urdfdom's TinyXML reads another name.
+  const std::string xml =
+      "<robot name='r'><link name='a'/><link name='b'/><joint name='j&k' type='fixed'>"
+      "<parent link='a'/><child link='b'/></joint></robot>";
+  const std::string msg =
+      messageOf([&xml] { parseUrdfString(xml, ".", PackagePath{}, BaseType::Fixed, "r.urdf"); });
+  EXPECT_TRUE(contains(msg, "r.urdf: ")) << msg;
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+}
+
+TEST(UrdfErrors, ADirectoryIsNamedAsOne) {
+  const std::string msg = messageOf([] { loadUrdf(::testing::TempDir(), PackagePath{}); });
+  EXPECT_TRUE(contains(msg, "is a directory")) << msg;
+}
+
 TEST(UrdfErrors, FloatingAndPlanarJointsAreRejectedBecauseTheProblemGivesTheBase) {
   for (const std::string type : {"floating", "planar"}) {
     const std::string xml =
