@@ -21,6 +21,8 @@ qmp_fuzzer(cfg SOURCES ${src}/problem/spec_cfg.cpp DEPS Eigen3::Eigen)
 file(GLOB robot_srcs CONFIGURE_DEPENDS ${src}/robot/*.cpp)
 qmp_fuzzer(urdf SOURCES ${robot_srcs}
            DEPS Eigen3::Eigen urdfdom::urdfdom_model tinyxml2::tinyxml2)
-qmp_fuzzer(mesh SOURCES ${src}/collision/mesh.cpp DEPS Eigen3::Eigen assimp::assimp)
+qmp_fuzzer(mesh SOURCES ${src}/collision/mesh.cpp ${src}/collision/mesh_weld.cpp
+                      ${src}/collision/collada_guard.cpp
+           DEPS Eigen3::Eigen assimp::assimp tinyxml2::tinyxml2)
 
 add_custom_target(qmp_fuzzers DEPENDS qmp_fuzz_yaml qmp_fuzz_cfg qmp_fuzz_urdf qmp_fuzz_mesh)

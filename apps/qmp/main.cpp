@@ -117,7 +117,7 @@ int main(int argc, char** argv) {
   CLI::Option* planSeedOpt = addSeed(*planCmd, planSeed);
   planCmd->add_option("--output", plan.output, "Where to write the path as JSON")
       ->capture_default_str();
-  planCmd->add_flag("--quiet", plan.quiet, "No progress on stderr");
+  planCmd->add_flag("--quiet", plan.quiet, "No progress, notes or OMPL warnings on stderr");
   planCmd->add_flag("--roadmap", plan.roadmap,
                     "Add each level's roadmap to the JSON (for qmp view)");
   planCmd->add_option("--view", plan.view, "Also write a self-contained HTML viewer here");
@@ -243,7 +243,11 @@ int main(int argc, char** argv) {
     return kBadInput;
   }
 
-  ompl::msg::setLogLevel(verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
+  // --quiet keeps OMPL's warnings (QMP's re-check of a segment, say) off
+  // stderr too; -v wins over it.
+  const bool quiet = (planCmd->parsed() && plan.quiet) || (benchCmd->parsed() && bench.quiet);
+  ompl::msg::setLogLevel(verbose ? ompl::msg::LOG_INFO
+                                 : (quiet ? ompl::msg::LOG_ERROR : ompl::msg::LOG_WARN));
   // Before the problem is built: RNGs created earlier would not follow it.
   plan.simplify = !planNoSimplify;
   if (planPlannerOpt->count() > 0) plan.planner = planPlanner;

@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 #include <assimp/Importer.hpp>
 
+#include "collada_guard.h"
 #include "mesh_weld.h"
 #include "qmp/error.h"
 
@@ -97,6 +98,7 @@ const aiScene* readScene(Assimp::Importer& importer, const std::string& path, un
     throw InputError("mesh '" + path + "': no such file");
   }
   detail::checkTriangleCount(path);
+  detail::checkColladaIndexLists(path);
   const aiScene* scene = importer.ReadFile(path, flags);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw InputError("mesh '" + path + "': cannot be read: " + oneLine(importer.GetErrorString()));

@@ -331,7 +331,7 @@ TEST_F(Cli, BenchWithoutOmplDemosStopsBeforeTheRunsAndSaysToInstallIt) {
   EXPECT_EQ(skipped.exitCode, 0) << skipped.out << skipped.err;
 }
 
-// The errors of issue 3, section 8, as a user meets them: each exits with 2
+// The bad inputs of a problem file, as a user meets them: each exits with 2
 // and prints one line, "qmp: error: FILE: FIELD: what", with nothing on
 // stdout and no crash.
 namespace {

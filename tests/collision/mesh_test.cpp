@@ -107,6 +107,15 @@ TEST(LoadMesh, ReportsAssimpsErrorForAnUnparseableFile) {
   EXPECT_EQ(message.find('\n'), std::string::npos) << message;
 }
 
+TEST(LoadMesh, RefusesAColladaIndexListWithATokenThatIsNotANumber) {
+  // assimp's COLLADA reader never returns on such a list: refused before it.
+  const std::string path = std::string(QMP_SOURCE_DIR) + "/fuzz/known/collada_index_token_hang.dae";
+  const std::string message = inputErrorOf([&] { loadMesh(path); });
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("<p> on line"), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+}
+
 TEST(LoadMesh, RejectsAFileWithoutTriangles) {
   const std::string path = dataPath("no_triangles.obj");
   const std::string message = inputErrorOf([&] { loadMesh(path); });

@@ -1,4 +1,4 @@
-// The fixture of the error tests of issue 3, section 8, shared by the
+// The fixture of the bad-input tests, shared by the
 // problem layer's tests and the CLI's: a problem of the 2R arm of
 // tests/problem/data/errors/arm.urdf beside a post at y = 1.5, which builds.
 #pragma once

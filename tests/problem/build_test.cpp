@@ -161,7 +161,7 @@ TEST(BuildProblem, BaxterGetsTheTwoArmTreeLevels) {
   fs::remove_all(dir);
 }
 
-// The errors of issue 3, section 8, as the problem layer reports them: each
+// The bad inputs of a problem file, as the problem layer reports them: each
 // one line that starts with the problem file and names the field.
 namespace {
 
