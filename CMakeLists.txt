@@ -82,3 +82,6 @@ endif()
 # The Python module (python/) and `cmake --install` with the CMake package.
 include(cmake/Python.cmake)
 include(cmake/Install.cmake)
+
+# Doxygen HTML of the public headers (target qmp_docs).
+include(cmake/Docs.cmake)

@@ -15,6 +15,8 @@ $SUDO apt-get install -y --no-install-recommends \
 # The Python module (python/) and its tests, for /usr/bin/python3.
 $SUDO apt-get install -y --no-install-recommends \
   python3-dev python3-pybind11 python3-numpy python3-pytest
+# Doxygen, for the HTML of the public headers (target qmp_docs).
+$SUDO apt-get install -y --no-install-recommends doxygen
 # Slurm and munge, for the one-node cluster that scripts/slurm/ tests
 # campaigns on (the daemons are started by that test only).
 $SUDO apt-get install -y --no-install-recommends slurm-wlm munge
