@@ -1,7 +1,8 @@
 // The default example end to end: QMP on automatic levels, the path
-// certified at 2 mm.
+// certified at 2 mm, within a count of termination checks.
 #include <gtest/gtest.h>
 #include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/terminationconditions/IterationTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 
@@ -17,13 +18,17 @@ TEST(DoubleL, QmpSolvesTheDefaultExampleWithAFixedSeedAndTheCertificateHolds) {
       qmp::problem::loadProblemFile(std::string(QMP_SOURCE_DIR) + "/examples/double_l.yaml");
   qmp::planners::QMP planner(problem.levelSpaces());
   planner.setSeed(1);
-  planner.settings().epsilon = problem.epsilon;
-  planner.setPathCertifier([&](const og::PathGeometric& path) { return problem.certify(path).segment; });
+  qmp::planners::QMPSettings settings = planner.settings();
+  settings.epsilon = problem.epsilon;
+  planner.setSettings(settings);
+  planner.setPathCertifier(
+      [&](const og::PathGeometric& path) { return problem.certify(path).segment; });
   auto pdef = std::make_shared<ob::ProblemDefinition>(problem.full());
   pdef->setStartAndGoalStates(problem.startState(), problem.goalState());
   planner.setProblemDefinition(pdef);
   planner.setup();
-  const auto status = planner.solve(60.0);
+  ob::IterationTerminationCondition checks(200000);  // the run takes 10226
+  const auto status = planner.solve(checks);
   ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << planner.failureReason();
   const auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
   const auto certificate = problem.certify(*path);
