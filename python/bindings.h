@@ -7,6 +7,7 @@
 #include <pybind11/pybind11.h>
 
 #include "qmp/problem/problem.h"
+#include "qmp/problem/race.h"
 
 namespace qmp::python {
 
@@ -15,8 +16,12 @@ namespace py = pybind11;
 /// A wired problem as Python holds it. Its checkers keep scratch space, so
 /// queries on one problem take turns (`mutex`), with the GIL released.
 struct PyProblem {
-  explicit PyProblem(problem::Problem p) : problem(std::move(p)) {}
+  explicit PyProblem(problem::Problem p, problem::ProblemSource s = nullptr)
+      : problem(std::move(p)), source(std::move(s)) {}
   problem::Problem problem;
+  /// Builds an independent copy (from the file or spec it came from), for
+  /// the racers of plan(threads > 1).
+  problem::ProblemSource source;
   std::mutex mutex;
 };
 

@@ -12,6 +12,8 @@
 #include "bindings.h"
 #include "qmp/bench/benchmark.h"
 #include "qmp/problem/plan.h"
+#include "qmp/problem/queries.h"
+#include "qmp/problem/race.h"
 
 namespace qmp::python {
 
@@ -96,6 +98,12 @@ void bindResult(py::module_& m) {
       .def_property_readonly("time_limit", [](const PyPlanResult& r) { return r.result.timeLimit; })
       .def_property_readonly("seed", [](const PyPlanResult& r) { return r.result.seed; })
       .def_property_readonly(
+          "threads", [](const PyPlanResult& r) { return r.result.threads; },
+          "Planners raced (plan(threads=N)); 1 without a race")
+      .def_property_readonly(
+          "winner", [](const PyPlanResult& r) { return r.result.winner; },
+          "The index of the racer reported; its seed is `seed`")
+      .def_property_readonly(
           "levels",
           [](const PyPlanResult& r) {
             py::list levels;
@@ -116,22 +124,83 @@ void bindResult(py::module_& m) {
       });
 }
 
-PyPlanResult plan(const ProblemHandle& handle, std::optional<std::string> planner,
-                  std::optional<double> timeLimit, std::optional<std::uint64_t> seed,
-                  const py::dict& params, bool simplify, const py::object& progress) {
+/// A list of (start, goal) pairs or of dicts {name, start, goal}.
+std::vector<problem::Query> queriesOf(const py::sequence& items) {
+  std::vector<problem::Query> queries;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const py::object item = items[i];
+    const std::string where = "plan_queries: queries[" + std::to_string(i) + "]";
+    problem::Query q;
+    q.name = "query " + std::to_string(i + 1);
+    try {
+      if (py::isinstance<py::dict>(item)) {
+        const py::dict d = item.cast<py::dict>();
+        if (d.contains("name")) q.name = py::str(d["name"]);
+        if (!d.contains("start") || !d.contains("goal"))
+          throw InputError(where + ": needs the keys 'start' and 'goal'");
+        q.start = d["start"].cast<std::vector<double>>();
+        q.goal = d["goal"].cast<std::vector<double>>();
+      } else {
+        const auto pair = item.cast<std::pair<std::vector<double>, std::vector<double>>>();
+        q.start = pair.first;
+        q.goal = pair.second;
+      }
+    } catch (const py::cast_error&) {
+      throw InputError(where + ": expected (start, goal) or {'start', 'goal'} of numbers");
+    }
+    queries.push_back(std::move(q));
+  }
+  return queries;
+}
+
+problem::PlanRequest requestOf(std::optional<std::string> planner, std::optional<double> timeLimit,
+                               std::optional<std::uint64_t> seed, const py::dict& params,
+                               bool simplify) {
   problem::PlanRequest request;
   request.planner = std::move(planner);
   request.timeLimit = timeLimit;
   request.seed = seed;
   request.params = paramStrings(params);
   request.simplify = simplify;
+  return request;
+}
+
+py::list planQueries(const ProblemHandle& handle, const py::sequence& items,
+                     std::optional<std::string> planner, std::optional<double> timeLimit,
+                     std::optional<std::uint64_t> seed, const py::dict& params, bool simplify,
+                     bool freshPlanner) {
+  const std::vector<problem::Query> queries = queriesOf(items);
+  const problem::PlanRequest request =
+      requestOf(std::move(planner), timeLimit, seed, params, simplify);
+  problem::QueriesOptions options;
+  options.reusePlanner = !freshPlanner;
+  std::vector<problem::PlanResult> results;
+  {
+    py::gil_scoped_release release;
+    std::lock_guard<std::mutex> lock(handle->mutex);
+    results = problem::planQueries(handle->problem, queries, request, options);
+  }
+  py::list out;
+  for (problem::PlanResult& r : results) {
+    r.plannerObject.reset();
+    out.append(PyPlanResult{std::move(r), handle->problem.start.size()});
+  }
+  return out;
+}
+
+PyPlanResult plan(const ProblemHandle& handle, std::optional<std::string> planner,
+                  std::optional<double> timeLimit, std::optional<std::uint64_t> seed,
+                  const py::dict& params, bool simplify, const py::object& progress,
+                  unsigned threads) {
+  problem::PlanRequest request = requestOf(std::move(planner), timeLimit, seed, params, simplify);
+  request.threads = threads;
   request.progress = progressCallback(progress);
   PyPlanResult out;
   out.dimension = handle->problem.start.size();
   {
     py::gil_scoped_release release;
     std::lock_guard<std::mutex> lock(handle->mutex);
-    out.result = problem::plan(handle->problem, request);
+    out.result = problem::planRace(handle->problem, handle->source, request);
   }
   out.result.plannerObject.reset();
   return out;
@@ -167,12 +236,25 @@ void bindPlan(py::module_& m) {
   m.def("plan", &plan, py::arg("problem"), py::arg("planner") = py::none(),
         py::arg("time_limit") = py::none(), py::arg("seed") = py::none(),
         py::arg("params") = py::dict(), py::arg("simplify") = true,
-        py::arg("progress") = py::none(),
+        py::arg("progress") = py::none(), py::arg("threads") = 1u,
         "Plans one path: checks the start and goal, runs the planner, certifies, "
         "simplifies and certifies again, all within time_limit seconds. planner, "
         "time_limit and seed default to the problem file's (else qmp, 10 s, none). "
         "progress, if given, is called about once a second with a line of text. "
+        "threads > 1 races that many planners seeded seed, seed+1, ... on copies of "
+        "the problem rebuilt from its file or spec; the first certified path wins "
+        "(result.winner), so the result depends on timing. "
         "Raises qmp.InputError for an unknown planner or parameter.");
+  m.def("plan_queries", &planQueries, py::arg("problem"), py::arg("queries"),
+        py::arg("planner") = py::none(), py::arg("time_limit") = py::none(),
+        py::arg("seed") = py::none(), py::arg("params") = py::dict(), py::arg("simplify") = true,
+        py::arg("fresh_planner") = false,
+        "Plans several queries, (start, goal) pairs or dicts {name, start, goal} in the "
+        "order of problem.start, one after the other with one planner (QMP and PRM "
+        "keep their roadmaps; fresh_planner=True makes a new one per query). "
+        "time_limit applies to each query. Returns a list of qmp.PlanResult; a query "
+        "whose start or goal is invalid gets that status. Raises qmp.InputError for a "
+        "query that is not two lists of len(problem.start) numbers.");
   m.def("bench", &bench, py::arg("problem"),
         py::arg("planners") = std::vector<std::string>{"qmp", "prm", "rrtconnect"},
         py::arg("runs") = 10u, py::arg("time_limit") = 10.0, py::arg("seed") = py::none(),

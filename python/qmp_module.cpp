@@ -61,7 +61,8 @@ ProblemHandle buildHandle(const problem::ProblemSpec& spec,
     py::gil_scoped_release release;
     built = problem::buildProblem(spec, options);
   }
-  return std::make_shared<PyProblem>(std::move(*built));
+  return std::make_shared<PyProblem>(
+      std::move(*built), [spec, options] { return problem::buildProblem(spec, options); });
 }
 
 void bindLevel(py::module_& m) {
@@ -153,7 +154,9 @@ void bindProblem(py::module_& m) {
           py::gil_scoped_release release;
           loaded = problem::load(pathOrBuiltin, options);
         }
-        return std::make_shared<PyProblem>(std::move(*loaded));
+        return std::make_shared<PyProblem>(std::move(*loaded), [pathOrBuiltin, options] {
+          return problem::load(pathOrBuiltin, options);
+        });
       },
       py::arg("path_or_builtin"), py::arg("package_path") = std::vector<std::string>{},
       py::arg("delta") = py::none(),

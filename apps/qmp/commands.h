@@ -29,6 +29,10 @@ struct PlanArgs {
   /// again (--no-simplify: false).
   bool simplify{true};
   std::vector<std::string> packagePath;  ///< --package-path folders
+  /// A queries file (problem/queries.h); empty: the problem's start and goal.
+  std::string queries;
+  bool freshPlanner{false};  ///< with queries: a new planner per query
+  unsigned threads{1};       ///< racers (problem/race.h)
 };
 
 /// `qmp levels PROBLEM`: print the levels without planning.

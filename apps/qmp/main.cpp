@@ -114,6 +114,17 @@ int main(int argc, char** argv) {
                     "PathSimplifier and certify it again)");
   planCmd->add_option("--package-path", plan.packagePath,
                       "A folder searched for package:// URIs, repeatable");
+  planCmd->add_option("--queries", plan.queries,
+                      "A YAML list of {name, start, goal} in the problem's coordinate order: "
+                      "plan each with one planner (QMP keeps its roadmaps); --time-limit is "
+                      "per query");
+  planCmd->add_flag("--fresh-planner", plan.freshPlanner,
+                    "With --queries: a new planner per query (for comparison)");
+  planCmd->add_option("--threads", plan.threads,
+                      "Race N planners seeded seed, seed+1, ... on copies of the problem; the "
+                      "first certified path wins (not reproducible byte for byte)")
+      ->check(CLI::Range(1u, 64u))
+      ->capture_default_str();
 
   qmp::cli::LevelsArgs levels;
   CLI::App* levelsCmd = app.add_subcommand(

@@ -15,6 +15,8 @@
 #include "load_problem.h"
 #include "qmp/error.h"
 #include "qmp/problem/plan.h"
+#include "qmp/problem/queries.h"
+#include "qmp/problem/race.h"
 #include "view.h"
 #include "view_roadmap.h"
 
@@ -31,6 +33,7 @@ problem::PlanRequest requestOf(const PlanArgs& args) {
   if (args.seed) request.seed = *args.seed;
   request.params = parseParams(args.params);
   request.simplify = args.simplify;
+  request.threads = args.threads;
   if (!args.quiet)
     request.progress = [](const std::string& line) {
       std::cerr << "qmp plan: " << line << std::endl;
@@ -61,6 +64,10 @@ json toJson(const problem::Problem& problem, const problem::PlanResult& out) {
               {"coordinates", problem.coordinateNames},
               {"waypoints", out.path},
               {"levels", levels}};
+  if (out.threads > 1) {
+    doc["threads"] = out.threads;
+    doc["winner"] = out.winner;
+  }
   if (!out.reason.empty()) doc["reason"] = out.reason;
   if (!out.simplifyNote.empty()) doc["simplify_note"] = out.simplifyNote;
   return doc;
@@ -87,11 +94,56 @@ std::string summaryLine(const problem::PlanResult& out) {
     std::snprintf(numbers, sizeof numbers, ", certified at %.3g m", out.certificateResolution);
     line << numbers;
   }
+  if (out.threads > 1)
+    line << ", racer " << out.winner << " of " << out.threads << " (seed " << out.seed << ")";
   if (!out.levels.empty()) {
     line << (out.levels.size() > 1 ? ", level vertices:" : ", vertices:");
     for (const problem::LevelStatistics& l : out.levels) line << ' ' << l.name << '=' << l.vertices;
   }
   return line.str();
+}
+
+/// `qmp plan --queries FILE`: one JSON with a result per query.
+int runQueries(const PlanArgs& args, const problem::Problem& problem,
+               const problem::PlanRequest& request) {
+  if (args.threads > 1) throw InputError("--threads cannot be combined with --queries");
+  if (!args.view.empty()) throw InputError("--view cannot be combined with --queries");
+  const std::vector<problem::Query> queries = problem::readQueries(args.queries, problem);
+  std::ofstream file;
+  if (!args.output.empty()) {
+    file.open(args.output);
+    if (!file) throw InputError("cannot write the paths to '" + args.output + "'");
+  }
+  problem::QueriesOptions options;
+  options.reusePlanner = !args.freshPlanner;
+  const std::vector<problem::PlanResult> results =
+      problem::planQueries(problem, queries, request, options);
+  json list = json::array();
+  std::size_t solved = 0;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    json entry = {
+        {"name", queries[i].name}, {"start", queries[i].start}, {"goal", queries[i].goal}};
+    entry.update(toJson(problem, results[i]));
+    list.push_back(std::move(entry));
+    solved += results[i].solved() ? 1 : 0;
+    std::cout << queries[i].name << ": " << summaryLine(results[i]) << std::endl;
+    if (!results[i].solved())
+      std::cerr << "qmp plan: " << queries[i].name << " not solved: " << results[i].reason
+                << std::endl;
+  }
+  json doc = {{"problem", problem.name},
+              {"queries_file", std::filesystem::absolute(args.queries).string()},
+              {"planner", results.front().planner},
+              {"time_limit_per_query", results.front().timeLimit},
+              {"reuse_planner", options.reusePlanner},
+              {"solved", solved},
+              {"count", results.size()},
+              {"queries", list}};
+  if (args.roadmap) addRoadmaps(doc, *results.back().plannerObject, problem);
+  if (file.is_open() && !(file << doc.dump(2) << '\n' << std::flush))
+    throw InputError("cannot write the paths to '" + args.output + "'");
+  std::cout << "queries: " << solved << " of " << results.size() << " solved" << std::endl;
+  return solved == results.size() ? 0 : 1;
 }
 
 }  // namespace
@@ -115,6 +167,7 @@ int runPlan(const PlanArgs& args) {
   if (!args.quiet)
     for (const std::string& notice : problem.notices) std::cerr << "qmp: note: " << notice << '\n';
   const problem::PlanRequest request = requestOf(args);
+  if (!args.queries.empty()) return runQueries(args, problem, request);
 
   // Opened before planning, so that a bad path fails before a long run.
   std::ofstream file;
@@ -123,7 +176,9 @@ int runPlan(const PlanArgs& args) {
     if (!file) throw InputError("cannot write the path to '" + args.output + "'");
   }
   if (!args.view.empty()) requireViewer(&problem);
-  const problem::PlanResult out = problem::plan(problem, request);
+  // Each racer beyond the first plans on its own copy, loaded again.
+  const problem::PlanResult out = problem::planRace(
+      problem, [&] { return loadProblem(args.problem, loadOptions); }, request);
   json doc = toJson(problem, out);
   if (args.roadmap) addRoadmaps(doc, *out.plannerObject, problem);
   if (file.is_open() && !(file << doc.dump(2) << '\n' << std::flush))

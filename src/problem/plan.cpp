@@ -17,6 +17,7 @@
 #include <ompl/util/Time.h>
 
 #include "periodic_reporter.h"
+#include "plan_detail.h"
 #include "qmp/error.h"
 #include "qmp/planners/qmp.h"
 #include "qmp/problem/planner_factory.h"
@@ -51,20 +52,22 @@ constexpr double kMaxTimeLimit = 1e9;
 
 using Clock = std::chrono::steady_clock;
 
-/// The end of the query's time limit.
+/// The end of the query's time limit, or an earlier stop asked by `cancel`.
 class Deadline {
  public:
-  explicit Deadline(double seconds)
+  Deadline(double seconds, std::function<bool()> cancel)
       : end_(Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                std::chrono::duration<double>(std::min(seconds, kMaxTimeLimit)))) {}
-  bool reached() const { return Clock::now() >= end_; }
+                                std::chrono::duration<double>(std::min(seconds, kMaxTimeLimit)))),
+        cancel_(std::move(cancel)) {}
+  bool reached() const { return Clock::now() >= end_ || (cancel_ && cancel_()); }
   Certifier::Stop stop() const {
-    return [end = end_] { return Clock::now() >= end; };
+    return [end = end_, cancel = cancel_] { return Clock::now() >= end || (cancel && cancel()); };
   }
   ob::PlannerTerminationCondition ptc() const { return ob::PlannerTerminationCondition(stop()); }
 
  private:
   Clock::time_point end_;
+  std::function<bool()> cancel_;
 };
 
 /// OMPL's simplifier with its RNG seeded, so that its shortcuts repeat.
@@ -294,18 +297,25 @@ bool checkEnds(const Problem& problem, PlanResult& out) {
 
 }  // namespace
 
-PlanResult plan(const Problem& problem, const PlanRequest& request) {
+namespace detail {
+
+PlanResult planWith(const Problem& problem, const PlanRequest& request, ob::PlannerPtr& planner,
+                    const std::function<bool()>& cancel) {
   const Settings settings = resolve(request, problem);
-  const Deadline deadline(settings.timeLimit);
+  const Deadline deadline(settings.timeLimit, cancel);
   PlanResult out;
   out.planner = settings.planner;
   out.timeLimit = settings.timeLimit;
   out.seed = settings.seed ? *settings.seed : std::uint64_t{ompl::RNG::getSeed()};
 
-  PlannerOptions options;
-  if (settings.seed) options.seed = static_cast<std::uint_fast32_t>(*settings.seed);
-  options.params = settings.params;
-  const ob::PlannerPtr planner = makePlanner(settings.planner, problem, options);
+  if (planner) {
+    planner->clearQuery();
+  } else {
+    PlannerOptions options;
+    if (settings.seed) options.seed = static_cast<std::uint_fast32_t>(*settings.seed);
+    options.params = settings.params;
+    planner = makePlanner(settings.planner, problem, options);
+  }
   out.plannerObject = planner;
   if (!checkEnds(problem, out)) return out;
 
@@ -334,6 +344,17 @@ PlanResult plan(const Problem& problem, const PlanRequest& request) {
   out.reason = failureReason(planner, status, settings.timeLimit);
   if (out.status == "solved") out.status = "failed";  // EXACT_SOLUTION without a path
   return out;
+}
+
+}  // namespace detail
+
+PlanResult plan(const Problem& problem, const PlanRequest& request) {
+  if (request.threads > 1)
+    throw InputError(
+        "plan: threads > 1 races planners on copies of the problem; call planRace "
+        "(qmp/problem/race.h) with a way to build them");
+  ob::PlannerPtr planner;
+  return detail::planWith(problem, request, planner, nullptr);
 }
 
 }  // namespace qmp::problem

@@ -42,6 +42,9 @@ struct PlanRequest {
   /// thread, with one line of progress ("qmp, 3 s, level vertices 120 80");
   /// empty: no progress.
   std::function<void(const std::string&)> progress;
+  /// Planners raced on copies of the problem (planRace, race.h); plan()
+  /// takes only 1.
+  unsigned threads{1};
 };
 
 /// The size of one level's graph; edges unknown for QRRT's trees.
@@ -74,6 +77,10 @@ struct PlanResult {
   bool certified{false};              ///< `path` passed the problem's certificate
   double certificateResolution{0.0};  ///< metres
   std::vector<LevelStatistics> levels;
+  /// Racers of planRace (1 for plan) and the index of the one reported,
+  /// whose seed is `seed`.
+  unsigned threads{1};
+  unsigned winner{0};
   /// The planner after solving, for its roadmaps (ompl::base::PlannerData).
   ompl::base::PlannerPtr plannerObject;
 
