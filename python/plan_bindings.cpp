@@ -11,6 +11,7 @@
 
 #include "bindings.h"
 #include "qmp/bench/benchmark.h"
+#include "qmp/error.h"
 #include "qmp/problem/plan.h"
 #include "qmp/problem/queries.h"
 #include "qmp/problem/race.h"
