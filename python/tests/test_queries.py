@@ -67,3 +67,54 @@ def test_a_built_in_problem_races_on_loaded_copies():
     cube = qmp.load("builtin:hypercube-4")
     result = qmp.plan(cube, seed=1, time_limit=60, threads=2)
     assert result.solved and result.threads == 2
+
+
+def test_a_problem_built_from_a_dict_races_on_rebuilt_copies(root):
+    problem = qmp.build({
+        "robot": {"urdf": "examples/double_l.urdf", "base": "floating",
+                  "bounds": {"min": [-8, -8, -4], "max": [8, 8, 4]}},
+        "levels": "auto",
+        "world": [{"name": "post", "box": [0.2, 0.2, 3], "pose": {"xyz": [0, 2, 0]}}],
+        "start": {"base": {"xyz": [3, 0, 0]}},
+        "goal": {"base": {"xyz": [-3, -1, 0.45], "rpy": [0, 0, 1.57]}},
+    }, base_dir=str(root))
+    result = qmp.plan(problem, seed=3, time_limit=60, threads=2)
+    assert result.solved and result.threads == 2, (result.status, result.reason)
+    assert result.seed == 3 + result.winner
+
+
+def _cli():
+    """The qmp CLI beside the module (build/qmp for build/python/qmp*.so)."""
+    import pathlib
+    cli = pathlib.Path(qmp.__file__).resolve().parents[1] / "qmp"
+    if not cli.exists():
+        pytest.skip("no qmp CLI beside the module")
+    return str(cli)
+
+
+def test_qmp_plan_queries_writes_one_result_per_query_and_rejects_a_bad_file(root, tmp_path):
+    import json
+    import subprocess
+    problem_file = str(root / "examples" / "double_l.yaml")
+    p = qmp.load(problem_file)
+    queries = tmp_path / "queries.yaml"
+    queries.write_text(f"- {{name: there, start: {p.start}, goal: {p.goal}}}\n"
+                       f"- {{start: {p.goal}, goal: {p.start}}}\n")
+    out = tmp_path / "paths.json"
+    run = subprocess.run([_cli(), "plan", problem_file, "--queries", str(queries), "--quiet",
+                          "--seed", "2", "--time-limit", "60", "--output", str(out)],
+                         capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    doc = json.loads(out.read_text())
+    assert doc["count"] == 2 and doc["solved"] == 2 and doc["time_limit_per_query"] == 60
+    assert [q["name"] for q in doc["queries"]] == ["there", "query 2"]
+    for q in doc["queries"]:
+        assert q["status"] == "solved" and q["certified"]
+        np.testing.assert_allclose(q["waypoints"][0], q["start"], atol=1e-9)
+        np.testing.assert_allclose(q["waypoints"][-1], q["goal"], atol=1e-9)
+    queries.write_text("- {start: [1, 2], goal: [3]}\n")
+    bad = subprocess.run([_cli(), "plan", problem_file, "--queries", str(queries), "--quiet",
+                          "--output", str(out)], capture_output=True, text=True)
+    assert bad.returncode == 2
+    assert f"{queries}: queries[0]: field 'start' has 2 values" in bad.stderr
+    assert len(bad.stderr.strip().splitlines()) == 1
