@@ -120,9 +120,10 @@ int main(int argc, char** argv) {
                       "per query");
   planCmd->add_flag("--fresh-planner", plan.freshPlanner,
                     "With --queries: a new planner per query (for comparison)");
-  planCmd->add_option("--threads", plan.threads,
-                      "Race N planners seeded seed, seed+1, ... on copies of the problem; the "
-                      "first certified path wins (not reproducible byte for byte)")
+  planCmd
+      ->add_option("--threads", plan.threads,
+                   "Race N planners seeded seed, seed+1, ... on copies of the problem; the "
+                   "first certified path wins (not reproducible byte for byte)")
       ->check(CLI::Range(1u, 64u))
       ->capture_default_str();
 
