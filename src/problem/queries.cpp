@@ -49,6 +49,14 @@ void checkSize(const Problem& problem, const Query& query) {
                      std::to_string(problem.start.size()) + " coordinates");
 }
 
+/// Planners whose clearQuery() keeps their roadmaps. The others get a new
+/// planner per query, which is what OMPL's default clearQuery() (clear())
+/// amounts to, and avoids solving again after clear() (QRRT of OMPL 1.5.2
+/// crashes on it).
+bool keepsRoadmaps(const std::string& planner) {
+  return planner == "qmp" || planner == "prm" || planner == "lazyprm";
+}
+
 }  // namespace
 
 std::vector<Query> parseQueries(const std::string& yamlText, const std::string& source,
@@ -111,7 +119,8 @@ std::vector<PlanResult> planQueries(const Problem& problem, const std::vector<Qu
   for (const Query& q : queries) {
     current.start = q.start;
     current.goal = q.goal;
-    if (!options.reusePlanner) planner.reset();
+    if (!options.reusePlanner || (!results.empty() && !keepsRoadmaps(results.front().planner)))
+      planner.reset();
     results.push_back(detail::planWith(current, request, planner, nullptr));
   }
   return results;

@@ -8,6 +8,7 @@
 
 #include "qmp/error.h"
 #include "qmp/problem/load.h"
+#include "qmp/problem/planner_factory.h"
 #include "qmp/problem/queries.h"
 #include "qmp/problem/race.h"
 
@@ -159,4 +160,28 @@ TEST(Race, TwoRacersOnCopiesSolveAndReportTheWinnersSeed) {
   alone.threads = 1;
   alone.seed = out.seed;
   EXPECT_EQ(qp::plan(problem, alone).path, out.path);
+}
+
+TEST(Queries, EveryPlannerRunsTwoQueriesOnePlannerOrNot) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const qp::Problem problem = qp::load("builtin:hypercube-4");
+  qp::PlanRequest request;
+  request.seed = 1;
+  request.timeLimit = 1.0;  // whether a planner solves in time is not what is checked
+  const std::vector<qp::Query> queries = {{"there", problem.start, problem.goal},
+                                          {"back", problem.goal, problem.start}};
+  for (const std::string& name : qp::plannerNames()) {
+    SCOPED_TRACE(name);
+    request.planner = name;
+    const std::vector<qp::PlanResult> results = qp::planQueries(problem, queries, request);
+    ASSERT_EQ(results.size(), 2u);
+    const bool kept = results[0].plannerObject == results[1].plannerObject;
+    EXPECT_EQ(kept, name == "qmp" || name == "prm" || name == "lazyprm");
+    for (std::size_t i = 0; i < 2; ++i) {
+      EXPECT_NE(results[i].status, "error") << results[i].reason;
+      if (!results[i].solved()) continue;
+      expectNear(results[i].path.front(), queries[i].start);
+      expectNear(results[i].path.back(), queries[i].goal);
+    }
+  }
 }

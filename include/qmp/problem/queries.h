@@ -23,10 +23,11 @@ struct Query {
 };
 
 struct QueriesOptions {
-  /// Keep one planner for all queries, clearQuery()'d between them: QMP
-  /// and PRM keep their roadmaps, planners without multi-query support are
-  /// cleared (OMPL's default clearQuery). false: a new planner per query,
-  /// each seeded with the request's seed.
+  /// Keep one planner for all queries, clearQuery()'d between them: QMP,
+  /// PRM and LazyPRM keep their roadmaps; the planners without multi-query
+  /// support get a new planner per query (what OMPL's default clearQuery(),
+  /// clear(), amounts to). false: a new planner per query for all, each
+  /// seeded with the request's seed.
   bool reusePlanner{true};
 };
 
