@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -48,9 +49,9 @@ PlanResult planRace(const Problem& problem, const ProblemSource& source,
   const std::uint64_t seed =
       request.seed ? *request.seed
                    : (problem.seed ? *problem.seed : std::uint64_t{ompl::RNG::getSeed()});
-  std::vector<Problem> copies;
+  std::vector<std::shared_ptr<const Problem>> copies;
   copies.reserve(n - 1);
-  for (unsigned i = 1; i < n; ++i) copies.push_back(source());
+  for (unsigned i = 1; i < n; ++i) copies.push_back(std::make_shared<const Problem>(source()));
 
   Finish finish;
   std::vector<PlanResult> results(n);
@@ -58,7 +59,7 @@ PlanResult planRace(const Problem& problem, const ProblemSource& source,
     PlanRequest mine = single;
     mine.seed = seed + racer;
     if (racer > 0) mine.progress = nullptr;  // one progress line, from racer 0
-    const Problem& p = racer == 0 ? problem : copies[racer - 1];
+    const Problem& p = racer == 0 ? problem : *copies[racer - 1];
     try {
       ompl::base::PlannerPtr planner;
       results[racer] = detail::planWith(p, mine, planner, [&finish] { return finish.done.load(); });
@@ -77,6 +78,15 @@ PlanResult planRace(const Problem& problem, const ProblemSource& source,
   PlanResult out = std::move(results[winner]);
   out.threads = n;
   out.winner = winner;
+  if (winner > 0 && out.plannerObject) {
+    // The winner's planner keeps its problem copy (checkers, world) alive.
+    struct Owner {
+      std::shared_ptr<const Problem> problem;
+      ompl::base::PlannerPtr planner;
+    };
+    auto owner = std::make_shared<Owner>(Owner{copies[winner - 1], out.plannerObject});
+    out.plannerObject = ompl::base::PlannerPtr(owner, owner->planner.get());
+  }
   return out;
 }
 
