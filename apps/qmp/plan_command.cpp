@@ -131,6 +131,14 @@ int runQueries(const PlanArgs& args, const problem::Problem& problem,
       std::cerr << "qmp plan: " << queries[i].name << " not solved: " << results[i].reason
                 << std::endl;
   }
+  // The planner after the last query that planned holds the roadmaps (all of
+  // them when kept); they go into that query's levels.
+  if (args.roadmap)
+    for (std::size_t i = results.size(); i-- > 0;)
+      if (!results[i].levels.empty()) {
+        addRoadmaps(list[i], *results[i].plannerObject, problem);
+        break;
+      }
   json doc = {{"problem", problem.name},
               {"queries_file", std::filesystem::absolute(args.queries).string()},
               {"planner", results.front().planner},
@@ -139,7 +147,6 @@ int runQueries(const PlanArgs& args, const problem::Problem& problem,
               {"solved", solved},
               {"count", results.size()},
               {"queries", list}};
-  if (args.roadmap) addRoadmaps(doc, *results.back().plannerObject, problem);
   if (file.is_open() && !(file << doc.dump(2) << '\n' << std::flush))
     throw InputError("cannot write the paths to '" + args.output + "'");
   std::cout << "queries: " << solved << " of " << results.size() << " solved" << std::endl;
