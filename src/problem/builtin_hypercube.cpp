@@ -2,12 +2,14 @@
 // of width w along its edges, from the origin to (1, ..., 1): the robot first
 // moves along axis 0, then axis 1, and so on. Level k keeps the first k + 1
 // coordinates (R^2, ..., R^N) and applies the same rule to them, which makes
-// every level's robot nested in the next.
+// every level's robot nested in the next. The corridor is a union of boxes,
+// so motions and the certificate are checked exactly (hypercube_corridor.h).
 #include <string>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include "builtin_detail.h"
+#include "hypercube_corridor.h"
 
 namespace qmp::problem::detail {
 
@@ -16,40 +18,26 @@ namespace ob = ompl::base;
 namespace {
 
 constexpr double kCorridorWidth = 0.1;
-constexpr double kResolution = kCorridorWidth / 10.0;
-constexpr double kCertifyHypercube = 0.001;
+/// Where a blocked motion's last valid state may lie: on a grid of this
+/// spacing along the motion, as with a sampling validator of this resolution.
+constexpr double kStep = kCorridorWidth / 10.0;
 constexpr double kEpsilon = 0.01;
 
-/// In the corridor iff, with k the highest coordinate above w, all
-/// coordinates below k are at least 1 - w (those above k are <= w by choice of k).
-bool inCorridor(const double* s, unsigned dimension) {
-  int k = -1;
-  for (int i = static_cast<int>(dimension) - 1; i >= 0; --i) {
-    if (s[i] > kCorridorWidth) {
-      k = i;
-      break;
-    }
-  }
-  for (int i = 0; i < k; ++i)
-    if (s[i] < 1.0 - kCorridorWidth) return false;
-  return true;
-}
-
-BuiltinLevel cubeLevel(unsigned dimension) {
+Level cubeLevel(unsigned dimension) {
   auto space = std::make_shared<ob::RealVectorStateSpace>(dimension);
   space->setBounds(0.0, 1.0);
-  BuiltinLevel spec;
-  spec.name = "R" + std::to_string(dimension);
-  spec.description = "the corridor rule on the first " + std::to_string(dimension) + " coordinates";
-  spec.space = space;
-  spec.makeFreeTest = [dimension] {
-    return [dimension](const ob::State* s) {
-      return inCorridor(s->as<ob::RealVectorStateSpace::StateType>()->values, dimension);
-    };
-  };
-  spec.bound = euclideanBound(dimension);
-  spec.resolution = kResolution;
-  return spec;
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker(std::make_shared<CorridorValidityChecker>(si, kCorridorWidth));
+  si->setMotionValidator(std::make_shared<CorridorMotionValidator>(si, kCorridorWidth, kStep));
+  si->setup();
+  Level level;
+  level.name = "R" + std::to_string(dimension);
+  level.si = si;
+  level.description = "the corridor rule on the first " + std::to_string(dimension) +
+                      " coordinates; motions checked exactly (blocked ones stop on a " +
+                      std::to_string(kStep).substr(0, 4) + " grid)";
+  level.resolution = kStep;
+  return level;
 }
 
 }  // namespace
@@ -58,15 +46,13 @@ Problem makeHypercube(int dimension, const BuiltinOptions& options) {
   Problem p;
   p.name = "builtin:hypercube-" + std::to_string(dimension);
   const auto n = static_cast<unsigned>(dimension);
-  for (unsigned k = 2; k < n; ++k) p.levels.push_back(makeLevel(cubeLevel(k)));
-  const BuiltinLevel full = cubeLevel(n);
-  p.levels.push_back(makeLevel(full));
+  for (unsigned k = 2; k <= n; ++k) p.levels.push_back(cubeLevel(k));
   p.start.assign(n, 0.0);
   p.goal.assign(n, 1.0);
   for (unsigned i = 0; i < n; ++i) p.coordinateNames.push_back("q" + std::to_string(i));
   p.epsilon = kEpsilon;
-  p.delta = options.delta;  // no disk/sphere level: unused
-  p.certify = makeBuiltinCertifier(full, kCertifyHypercube);
+  p.delta = options.delta;                               // no disk/sphere level: unused
+  p.certify = makeCorridorCertifier(n, kCorridorWidth);  // exact: resolution 0
   return p;
 }
 
