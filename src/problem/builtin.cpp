@@ -14,7 +14,7 @@ namespace {
 constexpr const char* kPrefix = "builtin:";
 constexpr const char* kHypercubePrefix = "builtin:hypercube-";
 constexpr int kHypercubeMin = 3;
-constexpr int kHypercubeMax = 1000;
+constexpr int kHypercubeMax = 300;
 
 bool startsWith(const std::string& s, const std::string& prefix) {
   return s.compare(0, prefix.size(), prefix) == 0;

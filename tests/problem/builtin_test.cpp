@@ -79,8 +79,8 @@ TEST(BuiltinNames, ListTheFiveProblemsAndRecogniseThePrefix) {
   EXPECT_FALSE(qmp::problem::isBuiltinName("problems/double-l.yaml"));
 }
 
-TEST(MakeBuiltin, RejectsHypercubesOutsideThreeToHundredAndUnknownNames) {
-  for (const std::string name : {"builtin:hypercube-2", "builtin:hypercube-101",
+TEST(MakeBuiltin, RejectsHypercubesOutsideThreeToThreeHundredAndUnknownNames) {
+  for (const std::string name : {"builtin:hypercube-2", "builtin:hypercube-301",
                                  "builtin:hypercube-", "builtin:hypercube-x7"}) {
     try {
       makeBuiltin(name);
@@ -88,7 +88,7 @@ TEST(MakeBuiltin, RejectsHypercubesOutsideThreeToHundredAndUnknownNames) {
     } catch (const qmp::InputError& e) {
       const std::string what = e.what();
       EXPECT_NE(what.find(name), std::string::npos) << what;
-      EXPECT_NE(what.find("[3, 100]"), std::string::npos) << what;
+      EXPECT_NE(what.find("[3, 300]"), std::string::npos) << what;
     }
   }
   EXPECT_THROW(makeBuiltin("builtin:nope"), qmp::InputError);

@@ -1,6 +1,6 @@
 /// @file
 /// @brief Built-in problems with analytic geometry (no meshes):
-///   builtin:hypercube-N (3 <= N <= 100), builtin:planar-arm,
+///   builtin:hypercube-N (3 <= N <= 300), builtin:planar-arm,
 ///   builtin:nonsimple, builtin:spurious, builtin:double-l.
 #pragma once
 
