@@ -83,7 +83,9 @@ std::string summaryLine(const problem::PlanResult& out) {
       line << (out.simplifyNote.empty() ? ", not simplified)" : ", simplified path rejected)");
     }
   }
-  if (out.certified) {
+  if (out.certified && out.certificateResolution == 0.0) {
+    line << ", certified exactly";  // an exact certificate has no resolution
+  } else if (out.certified) {
     std::snprintf(numbers, sizeof numbers, ", certified at %.3g m", out.certificateResolution);
     line << numbers;
   }

@@ -52,7 +52,7 @@ const char* kindName(Level::Kind kind);
 /// The result of certifying a path.
 struct Certificate {
   bool valid{false};
-  double resolution{0.0};  ///< metres of largest robot-point displacement
+  double resolution{0.0};  ///< metres of largest robot-point displacement; 0: exact
   std::size_t checks{0};
   std::string reason;  ///< empty when valid: which segment failed and why
   int segment{-1};     ///< index of the first failing segment, -1 if none
