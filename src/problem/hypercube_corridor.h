@@ -31,8 +31,9 @@ struct CorridorSegment {
 };
 
 /// Decides exactly (up to the rounding of the interval ends, about 1e-15 of
-/// the segment) whether every point of the segment a -> b is free. Allocates
-/// nothing once a thread has checked a segment of this dimension.
+/// the segment) whether every point of the segment a -> b is free, for
+/// 0 < w < 0.5. Allocates nothing once a thread has checked a segment of
+/// this dimension.
 CorridorSegment checkCorridorSegment(const double* a, const double* b, unsigned n, double w);
 
 /// inHypercubeCorridor on the first n coordinates of a RealVectorStateSpace.
