@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <set>
@@ -183,12 +184,24 @@ RunRecord runOnce(const problem::Problem& problem, const std::string& plannerNam
     refreshParams(problem.full());
     refreshParams(p->getSpaceInformation());
   });
-  benchmark.setPostRunEvent([&problem](const ob::PlannerPtr& p, ot::Benchmark::RunProperties& run) {
+  // Certification shares the run's time limit, as in `qmp plan`: it gets
+  // what the planner left, and a path it cannot finish checking in time
+  // counts as unsolved.
+  const double timeLimit = options.timeLimit;
+  benchmark.setPostRunEvent([&problem, timeLimit](const ob::PlannerPtr& p,
+                                                  ot::Benchmark::RunProperties& run) {
     if (!readBool(run, kSolvedKey) || !problem.certify) return;
     const auto path =
         std::dynamic_pointer_cast<og::PathGeometric>(p->getProblemDefinition()->getSolutionPath());
-    const problem::Certificate cert =
-        path ? problem.certify(*path) : problem::Certificate{false, 0.0, 0, "no geometric path"};
+    double used = 0.0;
+    if (const auto it = run.find(kTimeKey); it != run.end()) used = std::atof(it->second.c_str());
+    const auto deadline = std::chrono::steady_clock::now() +
+                          std::chrono::duration<double>(std::max(0.0, timeLimit - used));
+    const problem::Certifier::Stop stop = [deadline] {
+      return std::chrono::steady_clock::now() >= deadline;
+    };
+    const problem::Certificate cert = path ? problem.certify(*path, stop)
+                                           : problem::Certificate{false, 0.0, 0, "no geometric path"};
     run[kCertifiedKey] = cert.valid ? "1" : "0";
     run[kResolutionKey] = std::to_string(cert.resolution);
     if (!cert.valid) {
