@@ -49,6 +49,9 @@ struct RestrictionSchedule {
   /// probability that a nearest-node query is approximate (the nearest of
   /// about sqrt(n) nodes).
   double approximateNN{0.5};
+  /// restriction_free: the probability that a sample of the restriction
+  /// search is drawn from the whole of M_k rather than the tube (0: never).
+  double free{0.0};
 
   double shareAt(std::size_t n) const;
   /// The tube radius at n, for epsilon and the lower space's extent.
@@ -75,13 +78,20 @@ struct QMPSettings {
   unsigned maxSideStepPoints{4};      ///< side_step_points: blocked points per lift order
   bool connectWithinComponent{true};  ///< connect_within_component: Algorithm 2's edges
   RestrictionSchedule restriction;    ///< the restriction search over p_{k-1}
+  /// free_search: level 1, which has no lower path, gives the restriction
+  /// search's share (restriction_share, restriction_decay) to a
+  /// bidirectional search over its whole space, an RRT-Connect.
+  bool freeSearch{true};
+  /// free_range: the free search's extension step, a fraction of M_1's
+  /// extent (OMPL's RRTConnect takes 0.2).
+  double freeRange{0.2};
   double restrictionRange{0.05};      ///< restriction_range: step, fraction of M_k's extent
   double solvedLevelWeight{4.0};      ///< solved_level_weight: density factor of solved levels
   unsigned pathRefreshInterval{64};   ///< path_refresh: growths between updates of p_k
   unsigned goalSamples{8};            ///< goal_samples: states drawn from a goal region
 
-  /// The paper's algorithm: no restriction search, no lifting, graph
-  /// connect, every level by its density.
+  /// The paper's algorithm: no restriction search (nor free search), no
+  /// lifting, graph connect, every level by its density.
   static QMPSettings paper();
   /// Whether the parts beyond the paper are all off (mode=paper).
   bool isPaper() const;
