@@ -37,8 +37,8 @@ Level::Level(std::size_t index, ob::SpaceInformationPtr si, Level* lower,
       fibreD_(quotient_.fibre()) {
   if (lower_ != nullptr) base_ = spaces::OwnedState(lower_->si_->getStateSpace());
   // On level 1 the "restriction" is the whole level space (free_search).
-  restriction_ = std::make_unique<PathRestriction>(si_, lower_ ? lower_->si_ : nullptr,
-                                                   quotient_, rng_);
+  restriction_ =
+      std::make_unique<PathRestriction>(si_, lower_ ? lower_->si_ : nullptr, quotient_, rng_);
   nn_->setDistanceFunction([this](const VertexId& a, const VertexId& b) {
     return si_->distance(graph_.state(a), graph_.state(b));
   });
@@ -185,8 +185,8 @@ void Level::growRestriction() {
 void Level::growFreeSearch() {
   // RRT-Connect of the whole level: exact nearest nodes (its Voronoi bias).
   const double before = restriction_->work();
-  const bool connected = restriction_->iterate(
-      PathRestriction::BaseAt(), 0.0, settings_.freeRange * si_->getMaximumExtent());
+  const bool connected = restriction_->iterate(PathRestriction::BaseAt(), 0.0,
+                                               settings_.freeRange * si_->getMaximumExtent());
   stats_.restrictionWork += restriction_->work() - before;
   if (connected) addSection();
 }

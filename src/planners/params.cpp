@@ -180,8 +180,8 @@ QMPSettings QMPSettings::paper() {
 bool QMPSettings::isPaper() const {
   const QMPSettings p = paper();
   return restriction.share == p.restriction.share && restriction.free == p.restriction.free &&
-         freeSearch == p.freeSearch && liftPath == p.liftPath &&
-         connect == p.connect && solvedLevelWeight == p.solvedLevelWeight;
+         freeSearch == p.freeSearch && liftPath == p.liftPath && connect == p.connect &&
+         solvedLevelWeight == p.solvedLevelWeight;
 }
 
 void QMPSettings::validate() const {

@@ -98,8 +98,8 @@ PathRestriction::Extension PathRestriction::extend(int tree, const ob::State* ta
   return f < 1.0 ? Extension::Advanced : Extension::Reached;
 }
 
-bool PathRestriction::iterate(const BaseAt& baseAt, double tube, double range,
-                              double approximateNN, double free) {
+bool PathRestriction::iterate(const BaseAt& baseAt, double tube, double range, double approximateNN,
+                              double free) {
   range_ = range;
   approximateNN_ = approximateNN;
   ++iterations_;

@@ -85,10 +85,10 @@ struct QMPSettings {
   /// free_range: the free search's extension step, a fraction of M_1's
   /// extent (OMPL's RRTConnect takes 0.2).
   double freeRange{0.2};
-  double restrictionRange{0.05};      ///< restriction_range: step, fraction of M_k's extent
-  double solvedLevelWeight{4.0};      ///< solved_level_weight: density factor of solved levels
-  unsigned pathRefreshInterval{64};   ///< path_refresh: growths between updates of p_k
-  unsigned goalSamples{8};            ///< goal_samples: states drawn from a goal region
+  double restrictionRange{0.05};     ///< restriction_range: step, fraction of M_k's extent
+  double solvedLevelWeight{4.0};     ///< solved_level_weight: density factor of solved levels
+  unsigned pathRefreshInterval{64};  ///< path_refresh: growths between updates of p_k
+  unsigned goalSamples{8};           ///< goal_samples: states drawn from a goal region
 
   /// The paper's algorithm: no restriction search (nor free search), no
   /// lifting, graph connect, every level by its density.
