@@ -177,7 +177,7 @@ void Level::growRestriction() {
   const double before = restriction_->work();
   const bool connected =
       restriction_->iterate(baseAt, tube, settings_.restrictionRange * si_->getMaximumExtent(),
-                            full ? schedule.approximateNN : 0.0, schedule.free);
+                            full ? schedule.approximateNN : 0.0, schedule.freeAt(n));
   stats_.restrictionWork += restriction_->work() - before;
   if (connected) addSection();
 }

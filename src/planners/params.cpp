@@ -41,6 +41,7 @@ void forEachNumber(S& s, F&& f) {
   f("restriction_max_doublings", s.restriction.maxDoublings, 0u, 30u);
   f("restriction_approximate_nn", s.restriction.approximateNN, 0.0, 1.0);
   f("restriction_free", s.restriction.free, 0.0, 1.0);
+  f("restriction_free_after", s.restriction.freeAfter, 0u, 1000000000u);
   f("free_range", s.freeRange, 1e-6, 1.0);
   f("restriction_range", s.restrictionRange, 1e-6, 1.0);
   f("solved_level_weight", s.solvedLevelWeight, 1e-6, 1e6);

@@ -51,9 +51,14 @@ struct RestrictionSchedule {
   double approximateNN{0.5};
   /// restriction_free: the probability that a sample of the restriction
   /// search is drawn from the whole of M_k rather than the tube (0: never).
-  double free{0.0};
+  double free{0.3};
+  /// restriction_free_after: free samples only after this many iterations
+  /// over one p_{k-1} without a section (0: from the first).
+  unsigned freeAfter{0};
 
   double shareAt(std::size_t n) const;
+  /// The probability of a sample of the whole of M_k at n.
+  double freeAt(std::size_t n) const { return n >= freeAfter ? free : 0.0; }
   /// The tube radius at n, for epsilon and the lower space's extent.
   double tubeAt(std::size_t n, double epsilon, double extent) const;
   /// Whether the tube spans the lower space at n (never if widen is 0).
