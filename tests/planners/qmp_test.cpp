@@ -168,7 +168,7 @@ TEST_F(QMPTest, RestrictionShareZeroIsThePapersSamplingOnly) {
   for (const auto& level : planner.levelStats()) EXPECT_EQ(level.restrictionIterations, 0u);
 }
 
-TEST_F(QMPTest, OneLevelIsPrmAndSolvesWhatOmplsPrmSolves) {
+TEST_F(QMPTest, OneLevelSolvesWhatOmplsPrmSolves) {
   auto si = realLevel(2, mazeValid);
   og::PRM prm(si);
   prm.setProblemDefinition(problem(si, {0.05, 0.5}, {0.95, 0.5}));

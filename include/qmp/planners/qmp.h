@@ -13,7 +13,10 @@
 /// priority queue once level k first connects its start and goal; the queue
 /// pops the level of lowest density V_k = |G_k| / (mu(C_k) L_{k-1}).
 /// Level 1 is PRM (Algorithms 1 and 2); a level k > 1 samples
-/// SampleGraph(G_{k-1}) o Sample(C_k) (Algorithm 5).
+/// SampleGraph(G_{k-1}) o Sample(C_k) (Algorithm 5). Beyond the paper,
+/// level 1 also runs an RRT-Connect of its space (free_search) and the
+/// restriction search of a level k > 1 samples all of M_k at times
+/// (restriction_free), so that a spurious lower path costs less.
 ///
 /// `mode=paper` is the paper's algorithm; the default adds the parts
 /// described in docs/design.md, with their measurements.
