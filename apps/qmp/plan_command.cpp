@@ -1,5 +1,6 @@
 // `qmp plan`: the arguments resolved into a problem::PlanRequest, the
 // query run by problem::plan (plan.h), and its result written as JSON.
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -26,6 +27,10 @@ namespace qmp::cli {
 using json = nlohmann::ordered_json;
 
 namespace {
+
+/// When the process started (static initialisation runs before main): the
+/// time limit of `qmp plan` holds for the whole command, loading included.
+const std::chrono::steady_clock::time_point kCommandStart = std::chrono::steady_clock::now();
 
 problem::PlanRequest requestOf(const PlanArgs& args) {
   problem::PlanRequest request;
@@ -176,8 +181,9 @@ int runPlan(const PlanArgs& args) {
   const problem::Problem problem = loadProblem(args.problem, loadOptions);
   if (!args.quiet)
     for (const std::string& notice : problem.notices) std::cerr << "qmp: note: " << notice << '\n';
-  const problem::PlanRequest request = requestOf(args);
+  problem::PlanRequest request = requestOf(args);
   if (!args.queries.empty()) return runQueries(args, problem, request);
+  request.startedAt = kCommandStart;
 
   // Opened before planning, so that a bad path fails before a long run.
   std::optional<OutputFile> file;

@@ -56,8 +56,8 @@ using Clock = std::chrono::steady_clock;
 /// The end of the query's time limit, or an earlier stop asked by `cancel`.
 class Deadline {
  public:
-  Deadline(double seconds, std::function<bool()> cancel)
-      : end_(Clock::now() + std::chrono::duration_cast<Clock::duration>(
+  Deadline(double seconds, std::function<bool()> cancel, Clock::time_point origin = Clock::now())
+      : end_(origin + std::chrono::duration_cast<Clock::duration>(
                                 std::chrono::duration<double>(std::min(seconds, kMaxTimeLimit)))),
         cancel_(std::move(cancel)) {}
   bool reached() const { return Clock::now() >= end_ || (cancel_ && cancel_()); }
@@ -303,7 +303,7 @@ namespace detail {
 PlanResult planWith(const Problem& problem, const PlanRequest& request, ob::PlannerPtr& planner,
                     const std::function<bool()>& cancel) {
   const Settings settings = resolve(request, problem);
-  const Deadline deadline(settings.timeLimit, cancel);
+  const Deadline deadline(settings.timeLimit, cancel, request.startedAt.value_or(Clock::now()));
   PlanResult out;
   out.planner = settings.planner;
   out.timeLimit = settings.timeLimit;

@@ -8,6 +8,7 @@
 /// reals in the order of Problem::start), so that callers need no OMPL.
 #pragma once
 
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -42,6 +43,10 @@ struct PlanRequest {
   /// thread, with one line of progress ("qmp, 3 s, level vertices 120 80");
   /// empty: no progress.
   std::function<void(const std::string&)> progress;
+  /// Where the time limit starts; unset: when plan() is called. The CLI
+  /// passes its own start, so that the limit holds for the whole command,
+  /// loading the problem included.
+  std::optional<std::chrono::steady_clock::time_point> startedAt;
   /// Planners raced on copies of the problem (planRace, race.h); plan()
   /// takes only 1.
   unsigned threads{1};
