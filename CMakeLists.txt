@@ -46,9 +46,10 @@ qmp_layer(robot DEPS Eigen3::Eigen urdfdom::urdfdom_model tinyxml2::tinyxml2)
 qmp_layer(collision DEPS qmp_robot qmp_spaces fcl assimp::assimp)
 qmp_layer(problem DEPS qmp_collision qmp_planners yaml-cpp nlohmann_json::nlohmann_json)
 qmp_layer(bench DEPS qmp_problem)
+qmp_layer(view DEPS qmp_problem)
 
 add_library(qmp INTERFACE)
-target_link_libraries(qmp INTERFACE qmp_bench qmp_problem qmp_planners qmp_collision qmp_robot qmp_spaces)
+target_link_libraries(qmp INTERFACE qmp_view qmp_bench qmp_problem qmp_planners qmp_collision qmp_robot qmp_spaces)
 # The generated qmp/version.h (installed beside the other headers).
 target_include_directories(qmp INTERFACE $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>)
 

@@ -9,7 +9,7 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(qmp_layers spaces planners robot collision problem bench)
+set(qmp_layers spaces planners robot collision problem bench view)
 set(qmp_layer_targets)
 foreach(layer ${qmp_layers})
   set_target_properties(qmp_${layer} PROPERTIES EXPORT_NAME ${layer})

@@ -2,9 +2,10 @@
 # bundled with viewer/src by esbuild and compiled into qmp as string
 # literals, so that qmp writes pages that open offline.
 #
-# Include after the qmp_cli target. Without Node.js and npm (or with
+# Include after the qmp_view target (the library of include/qmp/view), which
+# the assets are compiled into. Without Node.js and npm (or with
 # -DQMP_VIEWER=OFF) qmp builds without the viewer, with
-# apps/qmp/view_assets_missing.cpp, and `qmp view` says why it cannot draw.
+# src/view/assets_missing.cpp, and writing a page says why it cannot draw.
 option(QMP_VIEWER "Build the browser viewer of 'qmp view' (needs Node.js and npm)" ON)
 
 set(QMP_VIEWER_ENABLED OFF)
@@ -45,7 +46,6 @@ if(QMP_VIEWER_ENABLED)
     DEPENDS ${stamp} ${viewer_src}/tools/build.mjs ${viewer_sources}
     COMMENT "Bundling the viewer (three.js and viewer/src) into qmp"
     VERBATIM)
-  target_sources(qmp_cli PRIVATE ${QMP_VIEWER_ASSETS_CPP})
-  target_include_directories(qmp_cli PRIVATE ${PROJECT_SOURCE_DIR}/apps/qmp)
-  target_compile_definitions(qmp_cli PRIVATE QMP_VIEWER_ASSETS=1)
+  target_sources(qmp_view PRIVATE ${QMP_VIEWER_ASSETS_CPP})
+  target_compile_definitions(qmp_view PRIVATE QMP_VIEWER_ASSETS=1)
 endif()

@@ -22,6 +22,8 @@ struct PyProblem {
 
 using ProblemHandle = std::shared_ptr<PyProblem>;
 
+/// qmp.write_view (view_bindings.cpp).
+void bindView(py::module_& m);
 /// qmp.Level, qmp.Problem, qmp.ProblemSpec, load, spec_from_dict, build.
 void bindProblem(py::module_& m);
 /// qmp.PlanResult, plan, bench.

@@ -202,6 +202,7 @@ PYBIND11_MODULE(qmp, m) {
       "seed_global", [](unsigned seed) { ompl::RNG::setSeed(seed); }, py::arg("seed"),
       "Seeds ompl::RNG, which the planners other than qmp draw from. It takes effect "
       "only before the first problem is loaded.");
+  qmp::python::bindView(m);
   qmp::python::bindProblem(m);
   qmp::python::bindPlan(m);
 }

@@ -16,8 +16,8 @@
 #include "output_file.h"
 #include "qmp/error.h"
 #include "qmp/problem/plan.h"
-#include "view.h"
-#include "view_roadmap.h"
+#include "qmp/view/roadmap.h"
+#include "qmp/view/view.h"
 
 namespace qmp::cli {
 
@@ -120,13 +120,13 @@ int runPlan(const PlanArgs& args) {
   // Opened before planning, so that a bad path fails before a long run.
   std::optional<OutputFile> file;
   if (!args.output.empty()) file.emplace(args.output, "the path");
-  if (!args.view.empty()) requireViewer(&problem);
+  if (!args.view.empty()) view::requireViewer(&problem);
   const problem::PlanResult out = problem::plan(problem, request);
   json doc = toJson(problem, out);
-  if (args.roadmap) addRoadmaps(doc, *out.plannerObject, problem);
+  if (args.roadmap) view::addRoadmaps(doc, *out.plannerObject, problem);
   // Names with bytes that are not UTF-8 (a file name) are written with U+FFFD.
   if (file) file->commit(doc.dump(2, ' ', false, json::error_handler_t::replace) + '\n');
-  if (!args.view.empty()) writeViewHtml(problem, doc, args.view);
+  if (!args.view.empty()) view::writeViewHtml(problem, doc, args.view);
   std::cout << summaryLine(out) << std::endl;
   if (!out.simplifyNote.empty() && !args.quiet)
     std::cerr << "qmp plan: note: " << out.simplifyNote << std::endl;

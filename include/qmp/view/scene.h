@@ -22,7 +22,7 @@
 
 #include "qmp/problem/problem.h"
 
-namespace qmp::cli::view {
+namespace qmp::view {
 
 /// Base64 (RFC 4648, with padding) of raw bytes.
 std::string base64(const std::vector<std::uint8_t>& bytes);
@@ -68,4 +68,4 @@ nlohmann::json pageData(const problem::Problem& problem, const nlohmann::json& r
                         const std::string& source, std::vector<std::string>& warnings,
                         const PageOptions& options = {});
 
-}  // namespace qmp::cli::view
+}  // namespace qmp::view

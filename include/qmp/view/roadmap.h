@@ -1,6 +1,6 @@
 /// @file
 /// @brief `qmp plan --roadmap`: each level's roadmap written into the plan's
-/// result, in the form the viewer reads (see view_scene.h):
+/// result, in the form the viewer reads (see scene.h):
 /// `levels[k].roadmap = {vertices: [[reals of the full robot]...],
 /// edges: [[i, j]...], path: [vertex indices from start to goal]}`.
 ///
@@ -16,11 +16,11 @@
 
 #include "qmp/problem/problem.h"
 
-namespace qmp::cli {
+namespace qmp::view {
 
 /// Adds a `roadmap` to each entry of `result["levels"]` that a roadmap is
 /// known for. Returns false, and adds nothing, for QRRT.
 bool addRoadmaps(nlohmann::ordered_json& result, const ompl::base::Planner& planner,
                  const problem::Problem& problem);
 
-}  // namespace qmp::cli
+}  // namespace qmp::view

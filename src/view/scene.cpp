@@ -1,4 +1,4 @@
-#include "view_scene.h"
+#include "qmp/view/scene.h"
 
 #include <algorithm>
 #include <array>
@@ -15,7 +15,7 @@
 #include "qmp/error.h"
 #include "qmp/robot/model.h"
 
-namespace qmp::cli::view {
+namespace qmp::view {
 
 namespace ob = ompl::base;
 using json = nlohmann::json;
@@ -104,8 +104,8 @@ PageMesh pageMesh(const std::vector<Eigen::Vector3d>& vertices,
       const auto v = static_cast<std::size_t>(t[c]);
       if (number[v] == kUnnumbered) {
         const Eigen::Vector3f p = vertices[v].cast<float>();
-        const auto [it, inserted] = byPosition.emplace(
-            Key{bits(p.x()), bits(p.y()), bits(p.z())}, static_cast<std::uint32_t>(merged.size()));
+        const auto [it, inserted] = byPosition.emplace(Key{bits(p.x()), bits(p.y()), bits(p.z())},
+                                                       static_cast<std::uint32_t>(merged.size()));
         if (inserted) merged.push_back(p);
         number[v] = it->second;
       }
@@ -499,4 +499,4 @@ json pageData(const problem::Problem& problem, const json& result, const std::st
           {"levels", levels}};
 }
 
-}  // namespace qmp::cli::view
+}  // namespace qmp::view

@@ -3,13 +3,13 @@
 /// viewer's own code), compiled into qmp so that a page needs no network.
 ///
 /// cmake/Viewer.cmake generates their definitions from viewer/ with npm and
-/// Node.js at build time; without them, view_assets_missing.cpp supplies
+/// Node.js at build time; without them, src/view/assets_missing.cpp supplies
 /// empty ones and `qmp view` explains why it cannot draw.
 #pragma once
 
 #include <string>
 
-namespace qmp::cli {
+namespace qmp::view {
 
 /// False when qmp was built without the viewer's assets.
 bool viewerAvailable();
@@ -18,4 +18,4 @@ std::string viewerPageTemplate();
 /// The bundled, minified script (an IIFE), safe to inline in a <script> element.
 std::string viewerScript();
 
-}  // namespace qmp::cli
+}  // namespace qmp::view

@@ -1,4 +1,4 @@
-#include "view_roadmap.h"
+#include "qmp/view/roadmap.h"
 
 #include <cmath>
 #include <functional>
@@ -12,7 +12,7 @@
 
 #include "qmp/planners/qmp.h"
 
-namespace qmp::cli {
+namespace qmp::view {
 
 namespace ob = ompl::base;
 using json = nlohmann::ordered_json;
@@ -114,4 +114,4 @@ bool addRoadmaps(json& result, const ob::Planner& planner, const problem::Proble
   return true;
 }
 
-}  // namespace qmp::cli
+}  // namespace qmp::view

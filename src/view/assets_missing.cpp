@@ -1,12 +1,12 @@
 // The stand-in for the generated viewer assets, for a build without npm.
 #ifndef QMP_VIEWER_ASSETS
-#include "view_assets.h"
+#include "qmp/view/assets.h"
 
-namespace qmp::cli {
+namespace qmp::view {
 
 bool viewerAvailable() { return false; }
 std::string viewerPageTemplate() { return {}; }
 std::string viewerScript() { return {}; }
 
-}  // namespace qmp::cli
+}  // namespace qmp::view
 #endif
