@@ -1,6 +1,6 @@
 // qmp's viewer: the robot moving along its path through the world, with
 // its start and goal ghosts and each level's roadmap. Everything is in the
-// page (see apps/qmp/view_scene.h for the data); it loads nothing.
+// page (see include/qmp/view/scene.h for the data); it loads nothing.
 //
 // window.qmpViewer lets tests and scripts drive the page: setTime(s),
 // play(), pause(), levelVisible(k), setLevelVisible(k, on), render().

@@ -1,4 +1,4 @@
-// Builds three.js objects from the page's data (see apps/qmp/view_scene.h):
+// Builds three.js objects from the page's data (see include/qmp/view/scene.h):
 // meshes decoded once and shared, the robot and its ghosts as one group per
 // drawn link, the world's obstacles, and each level's roadmap.
 import * as THREE from 'three';
@@ -32,7 +32,7 @@ export function uint16(text) {
 }
 
 /// A page mesh's vertex positions (16-bit, over its bounding box: see
-/// apps/qmp/view_scene.h) as Float32, which is what the GPU is given.
+/// include/qmp/view/scene.h) as Float32, which is what the GPU is given.
 export function meshPositions(mesh) {
   const q = uint16(mesh.positions);
   const out = new Float32Array(q.length);

@@ -262,7 +262,7 @@ await test('each level has a toggle that hides its roadmap', async () => {
 });
 
 /// The page's ring (16-bit positions over its box, Uint16 indices; see
-/// apps/qmp/view_scene.h) holds the STL's triangles in order, each corner
+/// include/qmp/view/scene.h) holds the STL's triangles in order, each corner
 /// within half a quantization step of the file's, and fewer vertices than
 /// the file's three per triangle (equal positions are merged).
 function checkRingMesh(mesh) {
