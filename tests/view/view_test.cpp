@@ -106,7 +106,13 @@ TEST_F(View, SceneHoldsTheRobotWorldPathAndLevels) {
   EXPECT_FALSE(data.at("robot").at("links").empty());
   EXPECT_FALSE(data.at("robot").at("parts").empty());
   EXPECT_EQ(data.at("world").size(), 4u);  // the wall's four boxes around the hole
-  EXPECT_FALSE(data.at("meshes").empty());
+  // The double L is boxes: no meshes, each part a box on a drawn link.
+  EXPECT_TRUE(data.at("meshes").empty());
+  for (const json& part : data.at("robot").at("parts")) {
+    EXPECT_EQ(part.at("kind"), "box");
+    EXPECT_LT(part.at("link").get<std::size_t>(), data.at("robot").at("links").size());
+  }
+  for (const json& obstacle : data.at("world")) EXPECT_EQ(obstacle.at("kind"), "box");
   const json& frames = data.at("frames");
   EXPECT_EQ(frames.at("waypoints"), result_->path.size());
   // 20 frames per segment, so more frames than waypoints.
