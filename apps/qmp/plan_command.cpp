@@ -19,8 +19,8 @@
 #include "qmp/problem/plan.h"
 #include "qmp/problem/queries.h"
 #include "qmp/problem/race.h"
-#include "view.h"
-#include "view_roadmap.h"
+#include "qmp/view/roadmap.h"
+#include "qmp/view/view.h"
 
 namespace qmp::cli {
 
@@ -144,7 +144,7 @@ int runQueries(const PlanArgs& args, const problem::Problem& problem,
   if (args.roadmap)
     for (std::size_t i = results.size(); i-- > 0;)
       if (!results[i].levels.empty()) {
-        addRoadmaps(list[i], *results[i].plannerObject, problem);
+        view::addRoadmaps(list[i], *results[i].plannerObject, problem);
         break;
       }
   json doc = {{"problem", problem.name},
@@ -188,15 +188,15 @@ int runPlan(const PlanArgs& args) {
   // Opened before planning, so that a bad path fails before a long run.
   std::optional<OutputFile> file;
   if (!args.output.empty()) file.emplace(args.output, "the path");
-  if (!args.view.empty()) requireViewer(&problem);
+  if (!args.view.empty()) view::requireViewer(&problem);
   // Each racer beyond the first plans on its own copy, loaded again.
   const problem::PlanResult out = problem::planRace(
       problem, [&] { return loadProblem(args.problem, loadOptions); }, request);
   json doc = toJson(problem, out);
-  if (args.roadmap) addRoadmaps(doc, *out.plannerObject, problem);
+  if (args.roadmap) view::addRoadmaps(doc, *out.plannerObject, problem);
   // Names with bytes that are not UTF-8 (a file name) are written with U+FFFD.
   if (file) file->commit(doc.dump(2, ' ', false, json::error_handler_t::replace) + '\n');
-  if (!args.view.empty()) writeViewHtml(problem, doc, args.view);
+  if (!args.view.empty()) view::writeViewHtml(problem, doc, args.view);
   std::cout << summaryLine(out) << std::endl;
   if (!out.simplifyNote.empty() && !args.quiet)
     std::cerr << "qmp plan: note: " << out.simplifyNote << std::endl;
