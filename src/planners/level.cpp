@@ -35,10 +35,10 @@ Level::Level(std::size_t index, ob::SpaceInformationPtr si, Level* lower,
       fibreB_(quotient_.fibre()),
       fibreC_(quotient_.fibre()),
       fibreD_(quotient_.fibre()) {
-  if (lower_ != nullptr) base_ = spaces::OwnedState(lower_->si_->getStateSpace());
-  // On level 1 the "restriction" is the whole level space (free_search).
-  restriction_ =
-      std::make_unique<PathRestriction>(si_, lower_ ? lower_->si_ : nullptr, quotient_, rng_);
+  if (lower_ != nullptr) {
+    base_ = spaces::OwnedState(lower_->si_->getStateSpace());
+    restriction_ = std::make_unique<PathRestriction>(si_, lower_->si_, quotient_, rng_);
+  }
   nn_->setDistanceFunction([this](const VertexId& a, const VertexId& b) {
     return si_->distance(graph_.state(a), graph_.state(b));
   });
@@ -64,7 +64,6 @@ void Level::beginQuery(const ob::State* start, const std::vector<const ob::State
     goals_.push_back(
         add(goals[j], lower_ ? GraphPoint::atVertex(lower_->goals_[j]) : GraphPoint{}));
   }
-  if (freeSearchOn()) resetRestriction();
   publish();
 }
 
@@ -155,16 +154,8 @@ GraphPoint Level::sampleBundle() {
 
 // --- growing --------------------------------------------------------------
 
-bool Level::freeSearchOn() const {
-  return lower_ == nullptr && settings_.freeSearch && settings_.restriction.share > 0.0;
-}
-
 void Level::growRestriction() {
   ++stats_.restrictionIterations;
-  if (lower_ == nullptr) {
-    growFreeSearch();
-    return;
-  }
   const RestrictionSchedule& schedule = settings_.restriction;
   const std::size_t n = restriction_->iterations();
   const double extent = lower_->si_->getMaximumExtent();
@@ -177,28 +168,14 @@ void Level::growRestriction() {
   const double before = restriction_->work();
   const bool connected =
       restriction_->iterate(baseAt, tube, settings_.restrictionRange * si_->getMaximumExtent(),
-                            full ? schedule.approximateNN : 0.0, schedule.freeAt(n));
+                            full ? schedule.approximateNN : 0.0);
   stats_.restrictionWork += restriction_->work() - before;
-  if (connected) addSection();
-}
-
-void Level::growFreeSearch() {
-  // RRT-Connect of the whole level: exact nearest nodes (its Voronoi bias).
-  const double before = restriction_->work();
-  const bool connected = restriction_->iterate(PathRestriction::BaseAt(), 0.0,
-                                               settings_.freeRange * si_->getMaximumExtent());
-  stats_.restrictionWork += restriction_->work() - before;
-  if (connected) addSection();
-}
-
-void Level::addSection() {
+  if (!connected) return;
   ++stats_.restrictionConnected;
   restriction_->solution(sectionStates_, sectionS_);
   VertexId prev = start_;
   for (std::size_t i = 0; i < sectionStates_.size(); ++i) {
-    const GraphPoint anchor =
-        lower_ ? lowerPathPoint(sectionS_[i] * lower_->pathLength_) : GraphPoint{};
-    prev = extend(prev, sectionStates_[i], anchor);
+    prev = extend(prev, sectionStates_[i], lowerPathPoint(sectionS_[i] * lower_->pathLength_));
   }
   const VertexId goal = goals_[restrictionGoal_];
   graph_.addEdge(prev, goal, si_->distance(graph_.state(prev), graph_.state(goal)));
@@ -208,17 +185,14 @@ void Level::addSection() {
 }
 
 void Level::resetRestriction() {
-  // Level 1's trees grow towards its first goal; the roadmap reaches the others.
-  restrictionGoal_ = lower_ ? lower_->pathGoal_ : 0;
+  restrictionGoal_ = lower_->pathGoal_;
   restriction_->reset(graph_.state(start_), graph_.state(goals_[restrictionGoal_]));
   roadmapWork_ = 0.0;
 }
 
 bool Level::restrictionsTurn() {
-  if (!restriction_ || !restriction_->active()) return false;
-  // Level 1's free search ends with its first path; its roadmap goes on.
-  if (lower_ == nullptr ? !freeSearchOn() || solved_
-                        : !lower_->solved_ || lower_->pathVertices_.empty()) {
+  if (!restriction_ || !restriction_->active() || !lower_->solved_ ||
+      lower_->pathVertices_.empty()) {
     return false;
   }
   // The share diminishes with the iterations spent over one p_{k-1}, as

@@ -125,11 +125,6 @@ class Level {
   /// One RRT-Connect iteration over p_{k-1}; on success adds the section
   /// found to G_k, which connects start and goal.
   void growRestriction();
-  /// Level 1 (free_search): one RRT-Connect iteration over the whole level.
-  void growFreeSearch();
-  bool freeSearchOn() const;
-  /// Adds the trees' connection to G_k: it connects start and goal.
-  void addSection();
   /// Starts the restriction search over (new p_{k-1}, or after a section).
   void resetRestriction();
   /// Whether this growth call goes to the restriction (restrictionShare).

@@ -40,9 +40,6 @@ void forEachNumber(S& s, F&& f) {
   f("restriction_widen", s.restriction.widen, 0u, 1000000000u);
   f("restriction_max_doublings", s.restriction.maxDoublings, 0u, 30u);
   f("restriction_approximate_nn", s.restriction.approximateNN, 0.0, 1.0);
-  f("restriction_free", s.restriction.free, 0.0, 1.0);
-  f("restriction_free_after", s.restriction.freeAfter, 0u, 1000000000u);
-  f("free_range", s.freeRange, 1e-6, 1.0);
   f("restriction_range", s.restrictionRange, 1e-6, 1.0);
   f("solved_level_weight", s.solvedLevelWeight, 1e-6, 1e6);
   f("path_refresh", s.pathRefreshInterval, 1u, 1000000000u);
@@ -140,8 +137,6 @@ void declareBool(ob::ParamSet& set, const std::string& name, bool& field) {
 /// The fields that mode=paper and mode=default set.
 void copyModeFields(const QMPSettings& from, QMPSettings& to) {
   to.restriction.share = from.restriction.share;
-  to.restriction.free = from.restriction.free;
-  to.freeSearch = from.freeSearch;
   to.liftPath = from.liftPath;
   to.connect = from.connect;
   to.solvedLevelWeight = from.solvedLevelWeight;
@@ -170,8 +165,6 @@ bool RestrictionSchedule::fullAt(std::size_t n, double epsilon, double extent) c
 QMPSettings QMPSettings::paper() {
   QMPSettings s;
   s.restriction.share = 0.0;
-  s.restriction.free = 0.0;
-  s.freeSearch = false;
   s.liftPath = false;
   s.connect = ConnectStrategy::Graph;
   s.solvedLevelWeight = 1.0;
@@ -180,9 +173,8 @@ QMPSettings QMPSettings::paper() {
 
 bool QMPSettings::isPaper() const {
   const QMPSettings p = paper();
-  return restriction.share == p.restriction.share && restriction.free == p.restriction.free &&
-         freeSearch == p.freeSearch && liftPath == p.liftPath && connect == p.connect &&
-         solvedLevelWeight == p.solvedLevelWeight;
+  return restriction.share == p.restriction.share && liftPath == p.liftPath &&
+         connect == p.connect && solvedLevelWeight == p.solvedLevelWeight;
 }
 
 void QMPSettings::validate() const {
@@ -211,7 +203,6 @@ void declareParams(ob::ParamSet& set, QMPSettings& settings) {
       set, "connect", settings.connect,
       {{"straight", ConnectStrategy::Straight}, {"graph", ConnectStrategy::Graph}});
   declareBool(set, "lift_path", settings.liftPath);
-  declareBool(set, "free_search", settings.freeSearch);
   declareBool(set, "connect_within_component", settings.connectWithinComponent);
   set.add(std::make_shared<CheckedParam>(
       "mode",

@@ -18,7 +18,7 @@ PathRestriction::PathRestriction(ob::SpaceInformationPtr si, ob::SpaceInformatio
       rng_(rng),
       qRand_(si_->getStateSpace()),
       qNew_(si_->getStateSpace()),
-      base_(lowerSi_ ? spaces::OwnedState(lowerSi_->getStateSpace()) : spaces::OwnedState()),
+      base_(lowerSi_->getStateSpace()),
       fibre_(quotient_.fibre()) {
   const auto distance = [this](const std::size_t& a, const std::size_t& b) {
     return si_->distance(state(a), state(b));
@@ -98,27 +98,22 @@ PathRestriction::Extension PathRestriction::extend(int tree, const ob::State* ta
   return f < 1.0 ? Extension::Advanced : Extension::Reached;
 }
 
-bool PathRestriction::iterate(const BaseAt& baseAt, double tube, double range, double approximateNN,
-                              double free) {
+bool PathRestriction::iterate(const BaseAt& baseAt, double tube, double range,
+                              double approximateNN) {
   range_ = range;
   approximateNN_ = approximateNN;
   ++iterations_;
   const double s = rng_.uniform01();
-  if (!lowerSi_ || (free > 0.0 && rng_.uniform01() < free)) {
-    // The whole of M_k; s only seeds the path parameter of the new nodes.
-    spaces::sampleUniform(*si_->getStateSpace(), rng_, qRand_.get());
-  } else {
-    baseAt(s, base_.get());
-    if (tube > 0.0) {
-      spaces::perturbInBall(*lowerSi_->getStateSpace(), rng_, tube, base_.get());
-      // Theorem 1: a base outside the lower free space cannot lift.
-      if (!lowerSi_->satisfiesBounds(base_.get())) return false;
-      work_ += 1.0;
-      if (!lowerSi_->isValid(base_.get())) return false;
-    }
-    spaces::sampleUniform(*quotient_.fibre(), rng_, fibre_.get());
-    quotient_.lift(base_.get(), fibre_.get(), qRand_.get());
+  baseAt(s, base_.get());
+  if (tube > 0.0) {
+    spaces::perturbInBall(*lowerSi_->getStateSpace(), rng_, tube, base_.get());
+    // Theorem 1: a base outside the lower free space cannot lift.
+    if (!lowerSi_->satisfiesBounds(base_.get())) return false;
+    work_ += 1.0;
+    if (!lowerSi_->isValid(base_.get())) return false;
   }
+  spaces::sampleUniform(*quotient_.fibre(), rng_, fibre_.get());
+  quotient_.lift(base_.get(), fibre_.get(), qRand_.get());
 
   const int a = grow_, b = 1 - grow_;
   grow_ = b;

@@ -25,8 +25,6 @@ namespace qmp::planners {
 class PathRestriction {
  public:
   /// Writes the base state at arc-length fraction s in [0, 1] of p_{k-1}.
-  /// Without a lower level (`lowerSi` null, level 1) there is no base: the
-  /// restriction is the whole level space and every sample is uniform in it.
   using BaseAt = std::function<void(double s, ompl::base::State* base)>;
 
   PathRestriction(ompl::base::SpaceInformationPtr si, ompl::base::SpaceInformationPtr lowerSi,
@@ -53,12 +51,8 @@ class PathRestriction {
   /// RRT-Connect's CONNECT is usually written). With probability `approximateNN`
   /// a nearest-node query is answered by OMPL's NearestNeighborsSqrtApprox
   /// (the nearest of about sqrt(n) of the tree's nodes) instead of
-  /// exactly. With probability `free` (always without a lower level) the
-  /// sample is uniform over the whole of M_k instead, which makes the two
-  /// trees an RRT-Connect of M_k biased towards the tube. True once the
-  /// trees meet.
-  bool iterate(const BaseAt& baseAt, double tube, double range, double approximateNN = 0.0,
-               double free = 0.0);
+  /// exactly. True once the trees meet.
+  bool iterate(const BaseAt& baseAt, double tube, double range, double approximateNN = 0.0);
 
   /// After iterate() returned true: the states strictly between start and
   /// goal, in order, with their path parameter s.

@@ -40,9 +40,7 @@ TEST(QMP, EveryParameterHasARangeAndValuesOutsideItAreInputErrorsNamingIt) {
       {"nearest_neighbors", "0"},  {"nearest_neighbors", "5x"},
       {"path_bias", "1.5"},        {"restriction_max_doublings", "31"},
       {"lift_path", "yes"},        {"mode", "fast"},
-      {"metric", "geodesic"},      {"candidate_factor", ""},
-      {"restriction_free", "1.5"}, {"free_search", "2"},
-      {"free_range", "0"},         {"restriction_free_after", "-1"}};
+      {"metric", "geodesic"},      {"candidate_factor", ""}};
   for (const auto& [key, value] : bad) {
     const std::string before = planner.params().getParam(key)->getValue();
     try {
@@ -83,8 +81,6 @@ TEST(QMP, ModePaperTurnsOffEveryPartBeyondThePaper) {
   ASSERT_TRUE(p.setParam("mode", "paper"));
   EXPECT_EQ(p.getParam("mode")->getValue(), "paper");
   EXPECT_EQ(p.getParam("restriction_share")->getValue(), "0");
-  EXPECT_EQ(p.getParam("restriction_free")->getValue(), "0");
-  EXPECT_EQ(p.getParam("free_search")->getValue(), "0");
   EXPECT_EQ(p.getParam("lift_path")->getValue(), "0");
   EXPECT_EQ(p.getParam("connect")->getValue(), "graph");
   EXPECT_EQ(p.getParam("metric")->getValue(), "graph");
@@ -95,8 +91,6 @@ TEST(QMP, ModePaperTurnsOffEveryPartBeyondThePaper) {
   EXPECT_EQ(p.getParam("mode")->getValue(), "default");
   ASSERT_TRUE(p.setParam("mode", "default"));
   EXPECT_EQ(p.getParam("restriction_share")->getValue(), "0.95");
-  EXPECT_EQ(p.getParam("restriction_free")->getValue(), "0.3");
-  EXPECT_EQ(p.getParam("free_search")->getValue(), "1");
   EXPECT_EQ(p.getParam("connect")->getValue(), "straight");
   EXPECT_EQ(p.getParam("solved_level_weight")->getValue(), "4");
 }

@@ -60,7 +60,7 @@ TEST_F(QMPTest, TheRestrictionSearchAloneLiftsANonSpuriousLowerPath) {
   ASSERT_TRUE(planner.params().setParam("restriction_decay", "inf"));  // no decay
   ASSERT_NO_FATAL_FAILURE(expectSolvesHypercube(planner, levels, 6, kBudget6, "restriction alone"));
   const auto stats = planner.levelStats();
-  EXPECT_GE(stats.front().restrictionConnected, 1u);  // level 1's free search
+  EXPECT_EQ(stats.front().restrictionIterations, 0u);  // level 1 has no lower path
   for (std::size_t k = 1; k < stats.size(); ++k) {
     EXPECT_GE(stats[k].restrictionConnected, 1u) << "level " << k + 1;
     EXPECT_EQ(stats[k].samples, 0u) << "level " << k + 1;
@@ -168,7 +168,7 @@ TEST_F(QMPTest, RestrictionShareZeroIsThePapersSamplingOnly) {
   for (const auto& level : planner.levelStats()) EXPECT_EQ(level.restrictionIterations, 0u);
 }
 
-TEST_F(QMPTest, OneLevelSolvesWhatOmplsPrmSolves) {
+TEST_F(QMPTest, OneLevelIsPrmAndSolvesWhatOmplsPrmSolves) {
   auto si = realLevel(2, mazeValid);
   og::PRM prm(si);
   prm.setProblemDefinition(problem(si, {0.05, 0.5}, {0.95, 0.5}));
@@ -184,54 +184,6 @@ TEST_F(QMPTest, OneLevelSolvesWhatOmplsPrmSolves) {
       << qmp.failureReason();
   auto path = qmp.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
   expectValidPath(*path, si, mazeValid);
-}
-
-namespace {
-
-/// A wall across x_0 = 0.5 (0.1 thick) of the unit n-cube, open where
-/// x_1 < 0.3: far start and goal on either side.
-bool wallWithWindowValid(const ob::State* s) {
-  return std::abs(coord(s, 0) - 0.5) > 0.05 || coord(s, 1) < 0.3;
-}
-
-/// Collision-check work (roadmap and free search) that a one-level QMP
-/// spends on the n-D wall with a window, seed `seed`, free_search as
-/// `freeSearch`; the budget's termination checks bound the run.
-double oneLevelWallWork(unsigned n, bool freeSearch, unsigned seed, unsigned budget) {
-  auto si = realLevel(n, wallWithWindowValid);
-  QMP planner({si});
-  planner.setSeed(seed);
-  EXPECT_TRUE(planner.params().setParam("free_search", freeSearch ? "1" : "0"));
-  certifyWith(planner, si, wallWithWindowValid);
-  auto start = ones(n, 0.8), goal = ones(n, 0.8);
-  start[0] = 0.05;
-  goal[0] = 0.95;
-  planner.setProblemDefinition(problem(si, start, goal));
-  planner.setup();
-  const auto status = solveWithin(planner, budget);
-  EXPECT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << "seed " << seed;
-  if (status != ob::PlannerStatus::EXACT_SOLUTION) return 0.0;
-  auto path = planner.getProblemDefinition()->getSolutionPath()->as<og::PathGeometric>();
-  EXPECT_LT(firstInvalidSegment(*path, si, wallWithWindowValid), 0);
-  const auto st = planner.levelStats().front();
-  return st.roadmapWork + st.restrictionWork;
-}
-
-}  // namespace
-
-TEST_F(QMPTest, OneLevelFreeSearchSolvesWithFarLessCheckWorkThanItsRoadmapAlone) {
-  // One level is the full robot: free_search gives the restriction's share
-  // to an RRT-Connect of the whole space, the roadmap keeps the rest.
-  // In 6-D, seeds 1-8: 7696 against 40451 units of work (a factor 5); the
-  // budget of termination checks is far above what either run takes.
-  double withFree = 0.0, roadmapOnly = 0.0;
-  for (unsigned seed = 1; seed <= 8; ++seed) {
-    withFree += oneLevelWallWork(6, true, seed, kBudgetMaze);
-    roadmapOnly += oneLevelWallWork(6, false, seed, kBudgetMaze);
-  }
-  RecordProperty("free_search_work", std::to_string(withFree));
-  RecordProperty("roadmap_only_work", std::to_string(roadmapOnly));
-  EXPECT_LT(2.0 * withFree, roadmapOnly);
 }
 
 TEST_F(QMPTest, TheSameSeedGivesTheSamePath) {

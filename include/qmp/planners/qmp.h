@@ -13,10 +13,7 @@
 /// priority queue once level k first connects its start and goal; the queue
 /// pops the level of lowest density V_k = |G_k| / (mu(C_k) L_{k-1}).
 /// Level 1 is PRM (Algorithms 1 and 2); a level k > 1 samples
-/// SampleGraph(G_{k-1}) o Sample(C_k) (Algorithm 5). Beyond the paper,
-/// level 1 also runs an RRT-Connect of its space (free_search) and the
-/// restriction search of a level k > 1 samples all of M_k at times
-/// (restriction_free), so that a spurious lower path costs less.
+/// SampleGraph(G_{k-1}) o Sample(C_k) (Algorithm 5).
 ///
 /// `mode=paper` is the paper's algorithm; the default adds the parts
 /// described in docs/design.md, with their measurements.
@@ -52,16 +49,8 @@ struct RestrictionSchedule {
   /// probability that a nearest-node query is approximate (the nearest of
   /// about sqrt(n) nodes).
   double approximateNN{0.5};
-  /// restriction_free: the probability that a sample of the restriction
-  /// search is drawn from the whole of M_k rather than the tube (0: never).
-  double free{0.3};
-  /// restriction_free_after: free samples only after this many iterations
-  /// over one p_{k-1} without a section (0: from the first).
-  unsigned freeAfter{0};
 
   double shareAt(std::size_t n) const;
-  /// The probability of a sample of the whole of M_k at n.
-  double freeAt(std::size_t n) const { return n >= freeAfter ? free : 0.0; }
   /// The tube radius at n, for epsilon and the lower space's extent.
   double tubeAt(std::size_t n, double epsilon, double extent) const;
   /// Whether the tube spans the lower space at n (never if widen is 0).
@@ -86,20 +75,13 @@ struct QMPSettings {
   unsigned maxSideStepPoints{4};      ///< side_step_points: blocked points per lift order
   bool connectWithinComponent{true};  ///< connect_within_component: Algorithm 2's edges
   RestrictionSchedule restriction;    ///< the restriction search over p_{k-1}
-  /// free_search: level 1, which has no lower path, gives the restriction
-  /// search's share (restriction_share, restriction_decay) to a
-  /// bidirectional search over its whole space, an RRT-Connect.
-  bool freeSearch{true};
-  /// free_range: the free search's extension step, a fraction of M_1's
-  /// extent (OMPL's RRTConnect takes 0.2).
-  double freeRange{0.2};
-  double restrictionRange{0.05};     ///< restriction_range: step, fraction of M_k's extent
-  double solvedLevelWeight{4.0};     ///< solved_level_weight: density factor of solved levels
-  unsigned pathRefreshInterval{64};  ///< path_refresh: growths between updates of p_k
-  unsigned goalSamples{8};           ///< goal_samples: states drawn from a goal region
+  double restrictionRange{0.05};      ///< restriction_range: step, fraction of M_k's extent
+  double solvedLevelWeight{4.0};      ///< solved_level_weight: density factor of solved levels
+  unsigned pathRefreshInterval{64};   ///< path_refresh: growths between updates of p_k
+  unsigned goalSamples{8};            ///< goal_samples: states drawn from a goal region
 
-  /// The paper's algorithm: no restriction search (nor free search), no
-  /// lifting, graph connect, every level by its density.
+  /// The paper's algorithm: no restriction search, no lifting, graph
+  /// connect, every level by its density.
   static QMPSettings paper();
   /// Whether the parts beyond the paper are all off (mode=paper).
   bool isPaper() const;
