@@ -14,6 +14,7 @@
 #include <system_error>
 #include <vector>
 
+#include "file_actions.h"
 #include "qmp/error.h"
 
 extern char** environ;
@@ -44,22 +45,7 @@ class Fd {
   int fd_;
 };
 
-/// Owns a posix_spawn_file_actions_t.
-class FileActions {
- public:
-  FileActions() : ok_(posix_spawn_file_actions_init(&actions_) == 0) {}
-  FileActions(const FileActions&) = delete;
-  FileActions& operator=(const FileActions&) = delete;
-  ~FileActions() {
-    if (ok_) posix_spawn_file_actions_destroy(&actions_);
-  }
-  bool ok() const { return ok_; }
-  posix_spawn_file_actions_t* get() { return &actions_; }
-
- private:
-  posix_spawn_file_actions_t actions_{};
-  bool ok_;
-};
+using detail::FileActions;
 
 struct ProcessResult {
   int status{0};       ///< as waitpid reports it

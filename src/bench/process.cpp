@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "file_actions.h"
 #include "qmp/error.h"
 
 extern char** environ;
@@ -19,22 +20,7 @@ namespace qmp::bench {
 
 namespace {
 
-/// Owns a posix_spawn_file_actions_t.
-class FileActions {
- public:
-  FileActions() : ok_(posix_spawn_file_actions_init(&actions_) == 0) {}
-  FileActions(const FileActions&) = delete;
-  FileActions& operator=(const FileActions&) = delete;
-  ~FileActions() {
-    if (ok_) posix_spawn_file_actions_destroy(&actions_);
-  }
-  bool ok() const { return ok_; }
-  posix_spawn_file_actions_t* get() { return &actions_; }
-
- private:
-  posix_spawn_file_actions_t actions_{};
-  bool ok_;
-};
+using detail::FileActions;
 
 }  // namespace
 

@@ -14,50 +14,65 @@ Certifier makeCertifier(ob::SpaceInformationPtr fine) {
   if (!validator) throw std::logic_error("makeCertifier needs a DisplacementMotionValidator");
   return Certifier::stoppable(
       [fine, validator](const ompl::geometric::PathGeometric& path, const Certifier::Stop& stop) {
-        Certificate c;
-        c.resolution = validator->resolution();
         const auto& space = fine->getStateSpace();
         const auto& pathSpace = path.getSpaceInformation()->getStateSpace();
         if (pathSpace->getDimension() != space->getDimension() ||
             pathSpace->getType() != space->getType()) {
-          c.reason = "the path is not in the full robot's space";
-          return c;
+          Certificate wrong;
+          wrong.resolution = validator->resolution();
+          wrong.reason = "the path is not in the full robot's space";
+          return wrong;
         }
-        if (path.getStateCount() == 0) {
-          c.reason = "the path has no states";
-          return c;
-        }
-        ++c.checks;
-        if (!fine->isValid(path.getState(0))) {
-          c.reason = "state 0 is invalid";
-          c.segment = 0;
-          return c;
-        }
-        for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i) {
-          if (stop && stop()) {
-            std::ostringstream msg;
-            msg << "stopped by the time limit after " << i << " of " << path.getStateCount() - 1
-                << " segments";
-            c.reason = msg.str();
-            c.stopped = true;
-            return c;
-          }
-          const ob::State* a = path.getState(i);
-          const ob::State* b = path.getState(i + 1);
-          c.checks += validator->steps(a, b);
-          std::pair<ob::State*, double> lastValid{nullptr, 0.0};
-          if (!validator->checkMotion(a, b, lastValid)) {
-            std::ostringstream msg;
-            msg << "segment " << i << " (state " << i << " -> " << i + 1
-                << ") collides at fraction " << lastValid.second << " of its length";
-            c.reason = msg.str();
-            c.segment = static_cast<int>(i);
-            return c;
-          }
-        }
-        c.valid = true;
+        Certificate c = walkPath(
+            path, stop, [&](const ob::State* state) { return fine->isValid(state); },
+            [&](const ob::State* a, const ob::State* b, std::size_t& checks, std::string& failure) {
+              checks += validator->steps(a, b);
+              std::pair<ob::State*, double> lastValid{nullptr, 0.0};
+              if (validator->checkMotion(a, b, lastValid)) return true;
+              std::ostringstream msg;
+              msg << "collides at fraction " << lastValid.second << " of its length";
+              failure = msg.str();
+              return false;
+            });
+        c.resolution = validator->resolution();
         return c;
       });
+}
+
+Certificate walkPath(const ompl::geometric::PathGeometric& path, const Certifier::Stop& stop,
+                     const std::function<bool(const ob::State*)>& stateValid,
+                     const SegmentCheck& segmentValid) {
+  Certificate c;
+  if (path.getStateCount() == 0) {
+    c.reason = "the path has no states";
+    return c;
+  }
+  ++c.checks;
+  if (!stateValid(path.getState(0))) {
+    c.reason = "state 0 is invalid";
+    c.segment = 0;
+    return c;
+  }
+  std::string failure;
+  for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i) {
+    if (stop && stop()) {
+      std::ostringstream msg;
+      msg << "stopped by the time limit after " << i << " of " << path.getStateCount() - 1
+          << " segments";
+      c.reason = msg.str();
+      c.stopped = true;
+      return c;
+    }
+    if (!segmentValid(path.getState(i), path.getState(i + 1), c.checks, failure)) {
+      std::ostringstream msg;
+      msg << "segment " << i << " (state " << i << " -> " << i + 1 << ") " << failure;
+      c.reason = msg.str();
+      c.segment = static_cast<int>(i);
+      return c;
+    }
+  }
+  c.valid = true;
+  return c;
 }
 
 }  // namespace qmp::problem

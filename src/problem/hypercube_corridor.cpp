@@ -9,6 +9,8 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
+#include "qmp/problem/certify.h"
+
 namespace qmp::problem::detail {
 
 namespace ob = ompl::base;
@@ -178,46 +180,26 @@ bool CorridorMotionValidator::checkMotion(const ob::State* s1, const ob::State* 
 Certifier makeCorridorCertifier(unsigned n, double w) {
   return Certifier::stoppable(
       [n, w](const ompl::geometric::PathGeometric& path, const Certifier::Stop& stop) {
-        Certificate c;
-        c.resolution = 0.0;  // exact
         const auto& space = path.getSpaceInformation()->getStateSpace();
         if (space->getType() != ob::STATE_SPACE_REAL_VECTOR || space->getDimension() != n) {
-          c.reason = "the path is not in the full robot's space";
-          return c;
+          Certificate wrong;
+          wrong.reason = "the path is not in the full robot's space";
+          return wrong;
         }
-        if (path.getStateCount() == 0) {
-          c.reason = "the path has no states";
-          return c;
-        }
-        ++c.checks;
-        if (!inHypercubeCorridor(values(path.getState(0)), n, w)) {
-          c.reason = "state 0 is invalid";
-          c.segment = 0;
-          return c;
-        }
-        for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i) {
-          if (stop && stop()) {
-            std::ostringstream msg;
-            msg << "stopped by the time limit after " << i << " of " << path.getStateCount() - 1
-                << " segments";
-            c.reason = msg.str();
-            c.stopped = true;
-            return c;
-          }
-          const CorridorSegment s =
-              checkCorridorSegment(values(path.getState(i)), values(path.getState(i + 1)), n, w);
-          c.checks += s.boxes;
-          if (!s.valid) {
-            std::ostringstream msg;
-            msg << "segment " << i << " (state " << i << " -> " << i + 1
-                << ") leaves the corridor after fraction " << std::max(0.0, s.freeUntil)
-                << " of its length";
-            c.reason = msg.str();
-            c.segment = static_cast<int>(i);
-            return c;
-          }
-        }
-        c.valid = true;
+        Certificate c = walkPath(
+            path, stop,
+            [&](const ob::State* state) { return inHypercubeCorridor(values(state), n, w); },
+            [&](const ob::State* a, const ob::State* b, std::size_t& checks, std::string& failure) {
+              const CorridorSegment s = checkCorridorSegment(values(a), values(b), n, w);
+              checks += s.boxes;
+              if (s.valid) return true;
+              std::ostringstream msg;
+              msg << "leaves the corridor after fraction " << std::max(0.0, s.freeUntil)
+                  << " of its length";
+              failure = msg.str();
+              return false;
+            });
+        c.resolution = 0.0;  // exact
         return c;
       });
 }

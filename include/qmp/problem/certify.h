@@ -4,7 +4,9 @@
 /// resolution (metres of the largest robot-point displacement).
 #pragma once
 
+#include <cstddef>
 #include <functional>
+#include <string>
 
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -19,5 +21,16 @@ namespace qmp::problem {
 /// shares scratch with planning). The certifier checks the stop condition
 /// it is given before each segment.
 Certifier makeCertifier(ompl::base::SpaceInformationPtr fine);
+
+/// The walk every certifier makes along a path: the first state, then each
+/// segment in order, looking at `stop` before each. `segmentValid(a, b,
+/// checks, failure)` adds its checks and, for a segment that fails, says
+/// how ("collides at fraction 0.4 of its length"). The caller sets the
+/// resolution.
+using SegmentCheck = std::function<bool(const ompl::base::State* a, const ompl::base::State* b,
+                                        std::size_t& checks, std::string& failure)>;
+Certificate walkPath(const ompl::geometric::PathGeometric& path, const Certifier::Stop& stop,
+                     const std::function<bool(const ompl::base::State*)>& stateValid,
+                     const SegmentCheck& segmentValid);
 
 }  // namespace qmp::problem
