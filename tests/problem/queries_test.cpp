@@ -179,10 +179,10 @@ TEST(Queries, EveryPlannerRunsTwoQueriesOnePlannerOrNot) {
     SCOPED_TRACE(name);
     request.planner = name;
 #if defined(__SANITIZE_ADDRESS__)
-    // OMPL 1.5.2's QRRT leaks the states of its graphs when it is destroyed
-    // after a solve; that leak is OMPL's, not one for this test to report.
+    // OMPL 1.5.2's QRRT and LazyPRM leak states of their graphs (LazyPRM:
+    // CVE-2021-41490); those leaks are OMPL's, not ones for this test to report.
     std::optional<__lsan::ScopedDisabler> omplLeaks;
-    if (name == "qrrt") omplLeaks.emplace();
+    if (name == "qrrt" || name == "lazyprm") omplLeaks.emplace();
 #endif
     const std::vector<qp::PlanResult> results = qp::planQueries(problem, queries, request);
     ASSERT_EQ(results.size(), 2u);
