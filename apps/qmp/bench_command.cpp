@@ -126,13 +126,7 @@ void writeOutputs(const std::vector<bench::LogExperiment>& exps, const BenchOutp
 }
 
 int runBench(const BenchArgs& args) {
-  BenchOutputs outputs;
-  outputs.command = "bench";
-  outputs.log = args.log;
-  outputs.json = args.json;
-  outputs.db = besideLog(args.db, args.log, ".db");
-  outputs.plot = besideLog(args.plot, args.log, ".svg");
-  outputs.quiet = args.quiet;
+  BenchOutputs outputs = outputsOf("bench", args);
 
   bench::BenchOptions options;
   if (!args.shard.empty()) {

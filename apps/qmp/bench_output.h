@@ -27,6 +27,20 @@ struct BenchOutputs {
 std::string besideLog(const std::optional<std::string>& given, const std::string& log,
                       const char* extension);
 
+/// The outputs that `args` (BenchArgs or MergeArgs) asks for: its log and
+/// JSON, and the database and plot beside the log unless given.
+template <class Args>
+BenchOutputs outputsOf(const char* command, const Args& args) {
+  BenchOutputs outputs;
+  outputs.command = command;
+  outputs.log = args.log;
+  outputs.json = args.json;
+  outputs.db = besideLog(args.db, args.log, ".db");
+  outputs.plot = besideLog(args.plot, args.log, ".svg");
+  outputs.quiet = args.quiet;
+  return outputs;
+}
+
 /// Checks the paths before any run: distinct, a database only from a log,
 /// and ompl_benchmark_statistics installed when a database is asked for.
 /// @throws InputError naming the option.

@@ -10,13 +10,7 @@
 namespace qmp::cli {
 
 int runMerge(const MergeArgs& args) {
-  BenchOutputs outputs;
-  outputs.command = "merge";
-  outputs.log = args.log;
-  outputs.json = args.json;
-  outputs.db = besideLog(args.db, args.log, ".db");
-  outputs.plot = besideLog(args.plot, args.log, ".svg");
-  outputs.quiet = args.quiet;
+  const BenchOutputs outputs = outputsOf("merge", args);
 
   std::vector<bench::SourcedLog> logs;
   for (const std::string& path : args.logs) logs.push_back({path, bench::readLogFile(path)});

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <ompl/util/Console.h>
 
+#include "plan_test_util.h"
 #include "qmp/error.h"
 #include "qmp/problem/load.h"
 #include "qmp/problem/planner_factory.h"
@@ -21,12 +22,8 @@ namespace qp = qmp::problem;
 
 namespace {
 
-const std::string kDoubleL = std::string(QMP_SOURCE_DIR) + "/examples/double_l.yaml";
-
-void expectNear(const std::vector<double>& a, const std::vector<double>& b) {
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], b[i], 1e-9) << "coordinate " << i;
-}
+using qmp::test::expectNear;
+using qmp::test::kDoubleL;
 
 /// The file's query, its reverse, and a pair of states from the first path.
 std::vector<qp::Query> threeQueries(const qp::Problem& problem, const qp::PlanResult& first) {
