@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "qmp/error.h"
+#include "qmp/problem/certifying_planner.h"
 #include "qmp/problem/planner_factory.h"
 
 namespace qmp::bench {
@@ -38,6 +39,10 @@ const char* const kSimplifiedLengthKey = "simplified solution length REAL";
 const char* const kCertifiedKey = "certified BOOLEAN";
 const char* const kResolutionKey = "certificate resolution REAL";
 const char* const kFailureKey = "certificate failure TEXT";
+const char* const kRetriesKey = "certify retries INTEGER";
+const char* const kRestartsKey = "certify restarts INTEGER";
+const char* const kCertifyTimeKey = "certification time REAL";
+const char* const kSimplifiedCertifiedKey = "simplified certified BOOLEAN";
 const char* const kSeedKey = "seed INTEGER";
 const char* const kRunIndexKey = "run index INTEGER";
 // Experiment properties: where the experiment stands in its campaign.
@@ -156,6 +161,39 @@ std::string logSafe(std::string text) {
   return text;
 }
 
+/// The run properties of a CertifyingPlanner's last solve(): its retries
+/// and, when it returned a path, whether one was certified. A simplified
+/// path (Benchmark simplifies after solve(), at the planning resolution) is
+/// certified too, within what is left of the time limit; its length counts
+/// only if it passes.
+void recordCertification(const problem::Problem& problem, double timeLimit, const ob::Planner& p,
+                         Properties& run) {
+  const auto* certifying = dynamic_cast<const problem::CertifyingPlanner*>(&p);
+  if (certifying == nullptr) return;  // the problem has no certifier
+  const problem::CertifyRecord& record = certifying->record();
+  run[kRetriesKey] = std::to_string(record.retries);
+  run[kRestartsKey] = std::to_string(record.restarts);
+  run[kCertifyTimeKey] = std::to_string(record.certifySeconds);
+  if (record.paths == 0) return;
+  run[kCertifiedKey] = record.certified ? "1" : "0";
+  run[kResolutionKey] = std::to_string(record.last.resolution);
+  if (!record.certified) {
+    run[kSolvedKey] = "0";
+    run[kFailureKey] = logSafe(record.last.reason.empty() ? "rejected" : record.last.reason);
+    return;
+  }
+  if (!readBool(run, kSolvedKey) || !run.count(kSimplifiedLengthKey)) return;
+  const auto path = std::dynamic_pointer_cast<og::PathGeometric>(
+      certifying->getProblemDefinition()->getSolutionPath());
+  const double used = readReal(run, kTimeKey).value_or(timeLimit);
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration<double>(std::max(0.0, timeLimit - used));
+  const problem::Certifier::Stop stop = [deadline] {
+    return std::chrono::steady_clock::now() >= deadline;
+  };
+  run[kSimplifiedCertifiedKey] = path && problem.certify(*path, stop).valid ? "1" : "0";
+}
+
 /// One run as ompl::tools::Benchmark records it.
 struct RunRecord {
   LogPlanner block;  ///< one run
@@ -167,6 +205,7 @@ RunRecord runOnce(const problem::Problem& problem, const std::string& plannerNam
   problem::PlannerOptions po;
   po.params = paramsOf(options, plannerName);
   po.seed = seed;
+  po.certifyAndRetry = true;
   const ob::PlannerPtr planner = problem::makePlanner(plannerName, problem, po);
 
   og::SimpleSetup setup(problem.full());
@@ -184,30 +223,12 @@ RunRecord runOnce(const problem::Problem& problem, const std::string& plannerNam
     refreshParams(problem.full());
     refreshParams(p->getSpaceInformation());
   });
-  // Certification shares the run's time limit, as in `qmp plan`: it gets
-  // what the planner left, and a path it cannot finish checking in time
-  // counts as unsolved.
+  // The planner certifies and retries inside its timed solve()
+  // (certifying_planner.h); this records what it did.
   const double timeLimit = options.timeLimit;
   benchmark.setPostRunEvent([&problem, timeLimit](const ob::PlannerPtr& p,
                                                   ot::Benchmark::RunProperties& run) {
-    if (!readBool(run, kSolvedKey) || !problem.certify) return;
-    const auto path =
-        std::dynamic_pointer_cast<og::PathGeometric>(p->getProblemDefinition()->getSolutionPath());
-    double used = 0.0;
-    if (const auto it = run.find(kTimeKey); it != run.end()) used = std::atof(it->second.c_str());
-    const auto deadline = std::chrono::steady_clock::now() +
-                          std::chrono::duration<double>(std::max(0.0, timeLimit - used));
-    const problem::Certifier::Stop stop = [deadline] {
-      return std::chrono::steady_clock::now() >= deadline;
-    };
-    const problem::Certificate cert = path ? problem.certify(*path, stop)
-                                           : problem::Certificate{false, 0.0, 0, "no geometric path"};
-    run[kCertifiedKey] = cert.valid ? "1" : "0";
-    run[kResolutionKey] = std::to_string(cert.resolution);
-    if (!cert.valid) {
-      run[kSolvedKey] = "0";
-      run[kFailureKey] = logSafe(cert.reason.empty() ? "rejected" : cert.reason);
-    }
+    recordCertification(problem, timeLimit, *p, run);
   });
 
   ot::Benchmark::Request request(options.timeLimit, 4096.0, 1);
@@ -429,9 +450,16 @@ BenchResult summarize(const LogExperiment& exp) {
       s.solvedFlags.push_back(solved);
       double time = readReal(run, kTimeKey).value_or(exp.timeLimit);
       std::optional<double> length;
+      const auto retries = readInteger(run, kRetriesKey);
+      s.retries.push_back(retries ? static_cast<unsigned>(*retries) : 0u);
+      s.certifyRetries += s.retries.back();
+      if (const auto restarts = readInteger(run, kRestartsKey))
+        s.certifyRestarts += static_cast<unsigned>(*restarts);
       if (solved) {
         ++s.solved;
-        if (simplify) length = readReal(run, kSimplifiedLengthKey);
+        const auto simplifiedCertified = run.find(kSimplifiedCertifiedKey);
+        if (simplify && (simplifiedCertified == run.end() || readBool(run, kSimplifiedCertifiedKey)))
+          length = readReal(run, kSimplifiedLengthKey);
         if (!length) length = readReal(run, kLengthKey);
         if (length) solvedLengths.push_back(*length);
       } else {
@@ -440,9 +468,11 @@ BenchResult summarize(const LogExperiment& exp) {
       if (run.count(kCertifiedKey) && !readBool(run, kCertifiedKey)) {
         ++s.uncertified;
         const auto failure = run.find(kFailureKey);
+        const unsigned failed = s.retries.back() + 1;
         s.notes.push_back("run " + std::to_string(s.runIndices.back()) +
-                          ": path failed certification" +
-                          (failure == run.end() ? "" : ": " + failure->second));
+                          ": no certified path within the time limit, " + std::to_string(failed) +
+                          (failed == 1 ? " path" : " paths") + " failed certification" +
+                          (failure == run.end() ? "" : " (last: " + failure->second + ")"));
       }
       s.times.push_back(time);
       s.lengths.push_back(length);
@@ -470,6 +500,9 @@ nlohmann::ordered_json toJsonValue(const BenchResult& result) {
                         {"runs", s.runs},
                         {"solved", s.solved},
                         {"uncertified", s.uncertified},
+                        {"certify_retries", s.certifyRetries},
+                        {"certify_restarts", s.certifyRestarts},
+                        {"retries", s.retries},
                         {"times", s.times},
                         {"lengths", lengths},
                         {"run_indices", s.runIndices},
@@ -509,7 +542,7 @@ std::string formatTable(const BenchResult& result) {
   out << result.problem << ", " << result.timeLimit << " s per run, seed " << result.seed << '\n';
   out << std::left << std::setw(12) << "planner" << std::right << std::setw(6) << "runs"
       << std::setw(8) << "solved" << std::setw(17) << "median time [s]" << std::setw(15)
-      << "median length" << '\n';
+      << "median length" << std::setw(13) << "uncertified" << std::setw(9) << "retries" << '\n';
   for (const PlannerSummary& s : result.planners) {
     out << std::left << std::setw(12) << s.name << std::right << std::setw(6) << s.runs
         << std::setw(8) << s.solved << std::setw(17) << std::fixed << std::setprecision(3)
@@ -518,7 +551,7 @@ std::string formatTable(const BenchResult& result) {
       out << *s.median_path_length;
     else
       out << "-";
-    out << '\n';
+    out << std::setw(13) << s.uncertified << std::setw(9) << s.certifyRetries << '\n';
   }
   for (const PlannerSummary& s : result.planners)
     for (const std::string& note : s.notes) out << "note: " << s.name << ' ' << note << '\n';

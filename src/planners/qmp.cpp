@@ -442,6 +442,18 @@ void QMP::getPlannerData(ob::PlannerData& data) const {
 
 void QMP::setPathCertifier(PathCertifier certifier) { impl_->certifier_ = std::move(certifier); }
 
+bool QMP::rejectSolutionSegment(const og::PathGeometric& path, std::size_t segment) {
+  if (impl_->levels_.empty() || impl_->active_ < impl_->levels_.size()) return false;
+  Level& L = *impl_->levels_.back();
+  if (!L.solved() || segment + 1 >= L.path().size() || path.getStateCount() != L.path().size())
+    return false;
+  const auto& si = L.si();
+  for (std::size_t i = 0; i < L.path().size(); ++i)
+    if (!si->equalStates(path.getState(i), L.graph().state(L.path()[i]))) return false;
+  L.rejectPathSegment(segment);
+  return true;
+}
+
 void QMP::setSeed(std::uint_fast32_t seed) { impl_->rng_.setLocalSeed(seed); }
 
 std::size_t QMP::levelCount() const { return impl_->spaces_.size(); }

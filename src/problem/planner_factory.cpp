@@ -22,8 +22,10 @@
 
 #include "qmp/error.h"
 #include "qmp/planners/qmp.h"
+#include "qmp/problem/certifying_planner.h"
 #include "qmp/problem/limits.h"
 #include "qmp/spaces/quotient_space.h"
+#include "rejecting_prm.h"
 
 namespace qmp::problem {
 
@@ -170,8 +172,9 @@ ob::PlannerPtr makeBare(const std::string& name, const Problem& problem,
     qmp->setSettings(settings);
     if (options.seed) qmp->setSeed(omplSeed(*options.seed));
     // QMP returns only certified paths: a segment that fails the fine
-    // re-check leaves the roadmap and the search goes on.
-    if (problem.certify) {
+    // re-check leaves the roadmap and the search goes on. Under certify and
+    // retry, the wrapper does this, as for every planner.
+    if (problem.certify && !options.certifyAndRetry) {
       qmp->setPathCertifier([certify = problem.certify](const ompl::geometric::PathGeometric& p) {
         const Certificate c = certify(p);
         return c.valid ? -1 : std::max(c.segment, 0);
@@ -179,8 +182,8 @@ ob::PlannerPtr makeBare(const std::string& name, const Problem& problem,
     }
     return qmp;
   }
-  if (name == "prm") return std::make_shared<og::PRM>(full);
-  if (name == "lazyprm") return std::make_shared<og::LazyPRM>(full);
+  if (name == "prm") return std::make_shared<detail::RejectingPRM>(full);
+  if (name == "lazyprm") return std::make_shared<detail::RejectingLazyPRM>(full);
   if (name == "rrtconnect") return std::make_shared<og::RRTConnect>(full);
   if (name == "est") return std::make_shared<og::EST>(full);
   if (name == "kpiece") {
@@ -221,6 +224,8 @@ ob::PlannerPtr makePlanner(const std::string& name, const Problem& problem,
     throw InputError("problem '" + problem.name + "' has no levels to plan on");
   ob::PlannerPtr planner = makeBare(name, problem, options);
   applyParams(*planner, name, options.params);
+  if (options.certifyAndRetry && problem.certify)
+    return std::make_shared<CertifyingPlanner>(std::move(planner), problem.certify);
   return planner;
 }
 

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 
@@ -113,9 +114,48 @@ TEST_F(BenchmarkTest, CountsARunWhosePathFailsCertificationAsUnsolved) {
   const qb::PlannerSummary& s = result.planners[0];
   EXPECT_EQ(s.solved, 0u);
   EXPECT_EQ(s.uncertified, 1u);
+  EXPECT_EQ(s.certifyRetries, 0u);  // no segment to drop: nothing to retry
   ASSERT_EQ(s.notes.size(), 1u);
   EXPECT_NE(s.notes[0].find("segment 0 collides"), std::string::npos);
   EXPECT_DOUBLE_EQ(s.times[0], options.timeLimit);
+}
+
+// Every planner, QMP too, certifies and retries inside its run: here the
+// first path of every run fails (at its middle segment) and the second is
+// the problem's own certificate.
+TEST_F(BenchmarkTest, RetriesAPathThatFailsCertificationAndRecordsTheRetries) {
+  qmp::problem::Problem problem = qmp::problem::makeBuiltin("builtin:hypercube-4");
+  auto calls = std::make_shared<unsigned>(0);
+  problem.certify = qmp::problem::Certifier::stoppable(
+      [calls, real = problem.certify](const ompl::geometric::PathGeometric& path,
+                                      const qmp::problem::Certifier::Stop& stop) {
+        if ((*calls)++ % 2 == 1) return real(path, stop);
+        qmp::problem::Certificate c;
+        c.segment = static_cast<int>((path.getStateCount() - 1) / 2);
+        c.reason = "segment " + std::to_string(c.segment) + " collides (test)";
+        return c;
+      });
+  qb::BenchOptions options = twoPlanners(2, 60.0);
+  options.planners = {"qmp", "prm", "rrtconnect"};
+  options.logPath = path("bench.log");
+  options.jsonPath = path("bench.json");
+  const qb::BenchResult result = qb::runBenchmark(problem, options);
+  EXPECT_EQ(*calls, 2 * options.planners.size() * options.runs);
+
+  const std::string log = read(options.logPath);
+  EXPECT_NE(log.find("certify retries INTEGER\n"), std::string::npos);
+  EXPECT_NE(log.find("certification time REAL\n"), std::string::npos);
+  const nlohmann::json json = nlohmann::json::parse(read(options.jsonPath));
+  ASSERT_EQ(json.at("planners").size(), options.planners.size());
+  for (const auto& p : json.at("planners")) {
+    const std::string name = p.at("name");
+    EXPECT_EQ(p.at("solved"), 2) << name;
+    EXPECT_EQ(p.at("uncertified"), 0) << name;
+    EXPECT_EQ(p.at("certify_retries"), 2) << name;
+    EXPECT_EQ(p.at("certify_restarts"), 0) << name;
+    EXPECT_EQ(p.at("retries"), nlohmann::json::array({1, 1})) << name;
+    EXPECT_EQ(p.at("solved_flags"), nlohmann::json::array({true, true})) << name;
+  }
 }
 
 // The builtin problems set up their certifier's SpaceInformation on the full

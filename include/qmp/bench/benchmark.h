@@ -13,8 +13,14 @@
 /// is made afresh, so that the run draws the same random numbers in any
 /// process and after any other runs. It is planned through an
 /// ompl::tools::Benchmark of one run, on the problem's full
-/// SpaceInformation (problem.full(), QMP's last level). Each solved path is
-/// re-checked with problem.certify; a path that fails counts as unsolved.
+/// SpaceInformation (problem.full(), QMP's last level). Every planner, QMP
+/// included, certifies and retries (problem/certifying_planner.h): a path
+/// that fails problem.certify is dropped, the failing motion leaves the
+/// planner's roadmap where it can, and the planner plans on with the rest of
+/// the run's time; only a certified path counts as solved, and the run's
+/// time includes every retry and certification. The log's runs carry
+/// "certify retries INTEGER", "certify restarts INTEGER" and
+/// "certification time REAL".
 ///
 /// The results are one OMPL log experiment per problem (ompl_log.h), with
 /// the run properties "seed INTEGER" and "run index INTEGER" added, and
@@ -77,7 +83,12 @@ struct PlannerSummary {
   std::string name;
   unsigned runs{0};
   unsigned solved{0};         ///< solved and certified
-  unsigned uncertified{0};    ///< solved by the planner, rejected by certify
+  /// Runs in which the planner returned a path but none was certified by
+  /// the time limit (each that failed was retried while time was left).
+  unsigned uncertified{0};
+  unsigned certifyRetries{0};   ///< over all runs: solve() calls after a path failed
+  unsigned certifyRestarts{0};  ///< of which with the planner cleared first
+  std::vector<unsigned> retries;  ///< per run, the retries
   std::vector<double> times;  ///< per run, seconds; unsolved counted as the time limit
   std::vector<std::optional<double>> lengths;  ///< per run, empty when unsolved
   std::vector<unsigned> runIndices;            ///< per run
@@ -119,8 +130,9 @@ BenchResult runBenchmark(const problem::Problem& problem, const BenchOptions& op
 BenchResult summarize(const LogExperiment& exp);
 
 /// {"problem", "time_limit", "seed", "planners": [{"name", "runs", "solved",
-/// "uncertified", "times", "lengths", "run_indices", "seeds", "solved_flags",
-/// "median_time", "median_path_length", "notes"}]}
+/// "uncertified", "certify_retries", "certify_restarts", "retries", "times",
+/// "lengths", "run_indices", "seeds", "solved_flags", "median_time",
+/// "median_path_length", "notes"}]}
 std::string toJson(const BenchResult& result);
 
 /// One result: toJson(result); several: {"problems": [toJson(each), ...]}.

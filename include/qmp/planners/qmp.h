@@ -30,6 +30,8 @@
 #include <ompl/base/Planner.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include "qmp/planners/segment_rejecting.h"
+
 namespace qmp::planners {
 
 enum class Metric { Graph, Plain };
@@ -114,7 +116,7 @@ struct LevelStats {
   bool solved{false};
 };
 
-class QMP : public ompl::base::Planner {
+class QMP : public ompl::base::Planner, public SegmentRejecting {
  public:
   /// @param levels M_1 ... M_K, coarse to fine; the last is the full robot.
   /// @throws InputError if two consecutive levels are not a supported quotient.
@@ -137,6 +139,14 @@ class QMP : public ompl::base::Planner {
   /// A path of the full robot is returned only if this check passes;
   /// otherwise the failing edge leaves the roadmap and the search goes on.
   void setPathCertifier(PathCertifier certifier);
+
+  /// The segment of the last solution failed a check made outside QMP (the
+  /// same check as a path certifier's, made by the caller): its edge leaves
+  /// the full robot's roadmap, and the next solve() searches on, as after a
+  /// path certifier's rejection. False if `path` is not the full robot's
+  /// current solution path.
+  bool rejectSolutionSegment(const ompl::geometric::PathGeometric& path,
+                             std::size_t segment) override;
 
   /// Reseeds the planner's own RNG; without it, the RNG is seeded from
   /// ompl::RNG's global seed.

@@ -27,6 +27,12 @@ struct PlannerOptions {
   /// Parameter overrides, set through the planner's ompl::base::ParamSet
   /// after the problem's defaults (QMP's epsilon = problem.epsilon).
   std::map<std::string, std::string> params;
+  /// Certify and retry (certifying_planner.h): the planner comes wrapped in
+  /// a CertifyingPlanner with the problem's certifier, the same rule for
+  /// every planner (QMP then has no path certifier of its own). Unset, or
+  /// for a problem without a certifier, the bare planner is returned; QMP
+  /// then certifies its own paths with the problem's certifier.
+  bool certifyAndRetry{false};
 };
 
 /// qmp, prm, lazyprm, rrtconnect, est, kpiece, qrrt.
