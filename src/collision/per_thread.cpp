@@ -44,9 +44,14 @@ void* addThreadValue(std::uint64_t owner, std::weak_ptr<const void> alive,
   std::size_t kept = 0;
   for (std::size_t i = 0; i < c.owners.size(); ++i) {
     if (c.alive[i].expired()) continue;
-    c.owners[kept] = c.owners[i];
-    c.alive[kept] = std::move(c.alive[i]);
-    c.values[kept] = std::move(c.values[i]);
+    // Never a self-move: libstdc++ (GCC 12) empties a weak_ptr moved onto
+    // itself, which would expire a live owner's entry and free its value
+    // while the owner may still hold a reference to it.
+    if (kept != i) {
+      c.owners[kept] = c.owners[i];
+      c.alive[kept] = std::move(c.alive[i]);
+      c.values[kept] = std::move(c.values[i]);
+    }
     ++kept;
   }
   c.owners.resize(kept);
