@@ -468,11 +468,11 @@ BenchResult summarize(const LogExperiment& exp) {
       if (run.count(kCertifiedKey) && !readBool(run, kCertifiedKey)) {
         ++s.uncertified;
         const auto failure = run.find(kFailureKey);
-        const unsigned failed = s.retries.back() + 1;
+        const unsigned retries = s.retries.back();
         s.notes.push_back("run " + std::to_string(s.runIndices.back()) +
-                          ": no certified path within the time limit, " + std::to_string(failed) +
-                          (failed == 1 ? " path" : " paths") + " failed certification" +
-                          (failure == run.end() ? "" : " (last: " + failure->second + ")"));
+                          ": no certified path within the time limit after " +
+                          std::to_string(retries) + (retries == 1 ? " retry" : " retries") +
+                          (failure == run.end() ? "" : " (last failure: " + failure->second + ")"));
       }
       s.times.push_back(time);
       s.lengths.push_back(length);

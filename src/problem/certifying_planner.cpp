@@ -65,10 +65,10 @@ void CertifyingPlanner::reject(const og::PathGeometric& path, std::size_t segmen
     if ((si->equalStates(x.get(), a) && si->equalStates(y.get(), b)) ||
         (si->equalStates(x.get(), b) && si->equalStates(y.get(), a)))
       before = true;
+  // A planner that drops the motion drops it again should it add it anew.
   auto* rejecting = dynamic_cast<planners::SegmentRejecting*>(inner_.get());
-  if (rejecting != nullptr && rejecting->rejectSolutionSegment(path, segment)) {
-    // Dropped; should the planner add it anew, it is dropped again.
-  } else if (before) {
+  const bool dropped = rejecting != nullptr && rejecting->rejectSolutionSegment(path, segment);
+  if (!dropped && before) {
     OMPL_INFORM("%s: a motion that failed certification came back; starting afresh",
                 getName().c_str());
     inner_->clear();
