@@ -5,7 +5,9 @@ Usage: benchmarks/tables.py FILE.json [FILE.json ...]
 
 One table per file: for each planner, solved/runs, the median time (an
 unsolved run counts at the time limit, as `qmp bench` records it), the
-slowest run and the median path length over the solved runs.
+slowest run, the median path length over the solved runs, the runs that had
+paths but none certified by the time limit and the certify-and-retry retries
+(both "-" in summaries written before `qmp bench` retried).
 """
 import json
 import sys
@@ -17,14 +19,18 @@ def table(path):
     lines = [
         f"{doc['problem']} ({doc['time_limit']:g} s limit, seed {doc['seed']}):",
         "",
-        "| planner | solved | median time [s] | slowest [s] | median length |",
-        "|---|---|---|---|---|",
+        "| planner | solved | median time [s] | slowest [s] | median length | uncertified | retries |",
+        "|---|---|---|---|---|---|---|",
     ]
     for p in doc["planners"]:
         length = p.get("median_path_length")
+        retries = p.get("certify_retries")
+        uncertified = p.get("uncertified") if retries is not None else None
         lines.append(
             f"| {p['name']} | {p['solved']}/{p['runs']} | {p['median_time']:.3f} | "
-            f"{max(p['times']):.3f} | {'-' if length is None else f'{length:.2f}'} |")
+            f"{max(p['times']):.3f} | {'-' if length is None else f'{length:.2f}'} | "
+            f"{'-' if uncertified is None else uncertified} | "
+            f"{'-' if retries is None else retries} |")
     return "\n".join(lines)
 
 

@@ -23,6 +23,8 @@ def cell(p):
         text += ", %.3g s" % p["median_time"]
     if p.get("uncertified"):
         text += " (%d uncertified)" % p["uncertified"]
+    if p.get("certify_retries"):
+        text += " (%d retries)" % p["certify_retries"]
     return text
 
 
