@@ -57,29 +57,38 @@ void DisplacementMotionValidator::count(bool valid) const {
 bool DisplacementMotionValidator::checkMotion(const ompl::base::State* s1,
                                               const ompl::base::State* s2) const {
   const unsigned n = steps(s1, s2);
-  if (n > kMaxChecksPerMotion || !si_->isValid(s2)) {
+  // A long motion looks at the stop before its first check.
+  const bool stopped = n > spaces::MotionStop::kPollInterval && stop_->requested();
+  if (n > kMaxChecksPerMotion || stopped || !si_->isValid(s2)) {
     count(false);
     return false;
   }
-  bool result = true;
-  if (n > 1) {
-    const ompl::base::StateSpace& space = *si_->getStateSpace();
-    ompl::base::State* scratch = scratch_.local().state.get();
-    // Bisection order without a queue: the odd multiples of each stride, from
-    // the coarsest stride down, visit every index 1..n-1 exactly once and test
-    // far-apart states first, where an obstacle is most likely found early.
-    for (unsigned stride = ceilPowerOfTwo(n) / 2; stride >= 1 && result; stride /= 2) {
-      for (unsigned i = stride; i < n; i += 2 * stride) {
-        space.interpolate(s1, s2, static_cast<double>(i) / n, scratch);
-        if (!si_->isValid(scratch)) {
-          result = false;
-          break;
-        }
-      }
-    }
-  }
+  const bool result = n <= 1 || checkBetween(s1, s2, n);
   count(result);
   return result;
+}
+
+bool DisplacementMotionValidator::checkBetween(const ompl::base::State* s1,
+                                               const ompl::base::State* s2, unsigned n) const {
+  const ompl::base::StateSpace& space = *si_->getStateSpace();
+  ompl::base::State* scratch = scratch_.local().state.get();
+  constexpr unsigned kPoll = spaces::MotionStop::kPollInterval;
+  const bool poll = n > kPoll;
+  unsigned sincePoll = 1;  // s2, checked since the first look
+  // Bisection order without a queue: the odd multiples of each stride, from
+  // the coarsest stride down, visit every index 1..n-1 exactly once and test
+  // far-apart states first, where an obstacle is most likely found early.
+  for (unsigned stride = ceilPowerOfTwo(n) / 2; stride >= 1; stride /= 2) {
+    for (unsigned i = stride; i < n; i += 2 * stride) {
+      if (poll && ++sincePoll == kPoll) {
+        sincePoll = 0;
+        if (stop_->requested()) return false;
+      }
+      space.interpolate(s1, s2, static_cast<double>(i) / n, scratch);
+      if (!si_->isValid(scratch)) return false;
+    }
+  }
+  return true;
 }
 
 bool DisplacementMotionValidator::checkMotion(
@@ -98,7 +107,18 @@ bool DisplacementMotionValidator::checkMotion(
   unsigned firstInvalid = last;  // index of the first invalid state (n: s2)
   if (last > 1) {
     ompl::base::State* scratch = scratch_.local().state.get();
+    constexpr unsigned kPoll = spaces::MotionStop::kPollInterval;
+    const bool poll = last > kPoll;
+    unsigned sincePoll = kPoll - 1;  // a long motion looks before its first check
     for (unsigned i = 1; i < last; ++i) {
+      if (poll && ++sincePoll == kPoll) {
+        sincePoll = 0;
+        if (stop_->requested()) {  // valid up to the state before i
+          result = false;
+          firstInvalid = i;
+          break;
+        }
+      }
       space.interpolate(s1, s2, static_cast<double>(i) / denominator, scratch);
       if (!si_->isValid(scratch)) {
         result = false;

@@ -18,6 +18,12 @@
 /// longest motion within the bounds would need more, so at a problem's
 /// planning resolution the cap never changes an answer.
 ///
+/// The stop: the validator owns a spaces::MotionStop (motion_stop.h) and
+/// looks at it every MotionStop::kPollInterval states of a motion of more
+/// states than that; once a stop is requested, the motion is reported
+/// invalid (the lastValid form: valid up to the last state checked). So a
+/// long motion ends within kPollInterval checks of the stop request.
+///
 /// Threads: safe to call from several threads at once if the validity
 /// checker and the bound are. Each thread interpolates into a state of its
 /// own (PerThread, allocated on the thread's first call). The motion
@@ -25,12 +31,14 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <utility>
 
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/SpaceInformation.h>
 
 #include "qmp/collision/per_thread.h"
+#include "qmp/spaces/motion_stop.h"
 #include "qmp/spaces/owned_state.h"
 
 namespace qmp::collision {
@@ -38,7 +46,8 @@ namespace qmp::collision {
 /// Upper bound on the displacement of any robot point between two states.
 using DisplacementBound = std::function<double(const ompl::base::State*, const ompl::base::State*)>;
 
-class DisplacementMotionValidator : public ompl::base::MotionValidator {
+class DisplacementMotionValidator : public ompl::base::MotionValidator,
+                                    public spaces::StoppableChecks {
  public:
   /// The most steps one motion is checked with (see the file comment).
   static constexpr unsigned kMaxChecksPerMotion = 1'000'000;
@@ -49,6 +58,8 @@ class DisplacementMotionValidator : public ompl::base::MotionValidator {
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2,
                    std::pair<ompl::base::State*, double>& lastValid) const override;
+
+  spaces::MotionStop& motionStop() const override { return *stop_; }
 
   double resolution() const { return resolution_; }
   /// Number of intermediate steps the check of s1 -> s2 needs: at least 1,
@@ -63,10 +74,14 @@ class DisplacementMotionValidator : public ompl::base::MotionValidator {
     spaces::OwnedState state;
   };
   void count(bool valid) const;
+  /// Checks the states i / n for i in 1..n-1, in bisection order; false if
+  /// one is invalid or a stop is requested.
+  bool checkBetween(const ompl::base::State* s1, const ompl::base::State* s2, unsigned n) const;
 
   DisplacementBound bound_;
   double resolution_;
   PerThread<Scratch> scratch_;
+  const std::unique_ptr<spaces::MotionStop> stop_ = std::make_unique<spaces::MotionStop>();
 };
 
 }  // namespace qmp::collision
