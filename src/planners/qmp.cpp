@@ -10,6 +10,7 @@
 #include "level.h"
 #include "params.h"
 #include "qmp/error.h"
+#include "qmp/spaces/motion_stop.h"
 #include "qmp/spaces/quotient_space.h"
 
 namespace qmp::planners {
@@ -268,6 +269,8 @@ bool QMP::Impl::onConnected(const ob::PlannerTerminationCondition& ptc, QMP& pla
       }
     }
     if (failed < 0 && certifier_) failed = certifier_(*path);
+    // A check the stop cut short proves nothing: the segment stays.
+    if (failed >= 0 && ptc) return false;
     if (failed >= 0) {
       OMPL_WARN("%s: path segment %d failed the re-check; removing it and searching on",
                 planner.getName().c_str(), failed);
@@ -432,6 +435,9 @@ void QMP::setSettings(const QMPSettings& s) {
 
 ob::PlannerStatus QMP::solve(const ob::PlannerTerminationCondition& ptc) {
   checkValidity();
+  // A long motion check on any level (Level::step, the lifts, the path's
+  // re-check) ends with the planner, not only the growth between checks.
+  const spaces::StopScope stop(impl_->spaces_, [ptc] { return ptc(); });
   return impl_->solve(ptc, *this);
 }
 
