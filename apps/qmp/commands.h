@@ -6,6 +6,7 @@
 /// 1 not solved, and throws InputError for bad input (main makes it 2).
 #pragma once
 
+#include <chrono>
 #include <map>
 #include <optional>
 #include <string>
@@ -87,6 +88,11 @@ struct CheckArgs {
   std::optional<double> step;            ///< metres; default: the certificate's
   std::vector<std::string> packagePath;  ///< --package-path folders
 };
+
+/// When the process started (problem/process_start.h; static
+/// initialisation if that is unknown): the time limits of `qmp plan` and
+/// `qmp bench` count from it, so that they hold for the whole command.
+std::chrono::steady_clock::time_point commandStart();
 
 /// @throws InputError for a malformed "KEY=VALUE" or a key given twice.
 std::map<std::string, std::string> parseParams(const std::vector<std::string>& params);

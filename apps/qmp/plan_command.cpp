@@ -17,6 +17,7 @@
 #include "output_file.h"
 #include "qmp/error.h"
 #include "qmp/problem/plan.h"
+#include "qmp/problem/process_start.h"
 #include "qmp/problem/queries.h"
 #include "qmp/problem/race.h"
 #include "qmp/view/roadmap.h"
@@ -28,9 +29,8 @@ using json = nlohmann::ordered_json;
 
 namespace {
 
-/// When the process started (static initialisation runs before main): the
-/// time limit of `qmp plan` holds for the whole command, loading included.
-const std::chrono::steady_clock::time_point kCommandStart = std::chrono::steady_clock::now();
+/// Static initialisation, where the process start is unknown.
+const std::chrono::steady_clock::time_point kStaticInit = std::chrono::steady_clock::now();
 
 problem::PlanRequest requestOf(const PlanArgs& args) {
   problem::PlanRequest request;
@@ -163,6 +163,11 @@ int runQueries(const PlanArgs& args, const problem::Problem& problem,
 
 }  // namespace
 
+std::chrono::steady_clock::time_point commandStart() {
+  static const std::chrono::steady_clock::time_point start = problem::processStart(kStaticInit);
+  return start;
+}
+
 std::map<std::string, std::string> parseParams(const std::vector<std::string>& params) {
   std::map<std::string, std::string> parsed;
   for (const std::string& p : params) {
@@ -183,7 +188,7 @@ int runPlan(const PlanArgs& args) {
     for (const std::string& notice : problem.notices) std::cerr << "qmp: note: " << notice << '\n';
   problem::PlanRequest request = requestOf(args);
   if (!args.queries.empty()) return runQueries(args, problem, request);
-  request.startedAt = kCommandStart;
+  request.startedAt = commandStart();
 
   // Opened before planning, so that a bad path fails before a long run.
   std::optional<OutputFile> file;

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "qmp/collision/motion_validator.h"
+#include "qmp/spaces/motion_stop.h"
 
 namespace qmp::problem {
 namespace ob = ompl::base;
@@ -23,6 +24,8 @@ Certifier makeCertifier(ob::SpaceInformationPtr fine) {
           wrong.reason = "the path is not in the full robot's space";
           return wrong;
         }
+        // A long segment ends at the stop too, not only between segments.
+        const spaces::StopScope scope({fine}, stop);
         Certificate c = walkPath(
             path, stop, [&](const ob::State* state) { return fine->isValid(state); },
             [&](const ob::State* a, const ob::State* b, std::size_t& checks, std::string& failure) {
@@ -54,16 +57,19 @@ Certificate walkPath(const ompl::geometric::PathGeometric& path, const Certifier
     return c;
   }
   std::string failure;
+  const auto stopped = [&](std::size_t i) {
+    std::ostringstream msg;
+    msg << "stopped by the time limit after " << i << " of " << path.getStateCount() - 1
+        << " segments";
+    c.reason = msg.str();
+    c.stopped = true;
+    return c;
+  };
   for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i) {
-    if (stop && stop()) {
-      std::ostringstream msg;
-      msg << "stopped by the time limit after " << i << " of " << path.getStateCount() - 1
-          << " segments";
-      c.reason = msg.str();
-      c.stopped = true;
-      return c;
-    }
+    if (stop && stop()) return stopped(i);
     if (!segmentValid(path.getState(i), path.getState(i + 1), c.checks, failure)) {
+      // A segment check that the stop cut short decides nothing.
+      if (stop && stop()) return stopped(i);
       std::ostringstream msg;
       msg << "segment " << i << " (state " << i << " -> " << i + 1 << ") " << failure;
       c.reason = msg.str();

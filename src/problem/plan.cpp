@@ -7,11 +7,14 @@
 #include <memory>
 #include <sstream>
 #include <utility>
+#include <vector>
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/prm/LazyPRM.h>
+#include <ompl/geometric/planners/prm/PRM.h>
 #include <ompl/geometric/planners/quotientspace/QRRT.h>
 #include <ompl/util/RandomNumbers.h>
 #include <ompl/util/Time.h>
@@ -23,6 +26,7 @@
 #include "qmp/problem/limits.h"
 #include "qmp/problem/planner_factory.h"
 #include "qmp/problem/state_check.h"
+#include "qmp/spaces/motion_stop.h"
 
 namespace qmp::problem {
 
@@ -120,6 +124,15 @@ std::vector<LevelStatistics> levelSizes(const ob::PlannerPtr& planner, const Pro
     const std::vector<int> nodes = qrrt->getNodes();
     for (std::size_t k = 0; k < nodes.size() && k < problem.levels.size(); ++k)
       sizes.push_back({problem.levels[k].name, static_cast<std::size_t>(nodes[k]), std::nullopt});
+    return sizes;
+  }
+  // PRM's counts, without copying its roadmap (seconds for a big one).
+  if (auto prm = std::dynamic_pointer_cast<og::PRM>(planner)) {
+    sizes.push_back({problem.levels.back().name, prm->milestoneCount(), prm->edgeCount()});
+    return sizes;
+  }
+  if (auto lazy = std::dynamic_pointer_cast<og::LazyPRM>(planner)) {
+    sizes.push_back({problem.levels.back().name, lazy->milestoneCount(), lazy->edgeCount()});
     return sizes;
   }
   ob::PlannerData data(problem.full());
@@ -319,6 +332,11 @@ PlanResult planWith(const Problem& problem, const PlanRequest& request, ob::Plan
   }
   out.plannerObject = planner;
   if (!checkEnds(problem, out)) return out;
+  // Every motion check of the query (planning, the certificate's, the
+  // simplifier's) ends at the deadline, also one of a long motion.
+  std::vector<ob::SpaceInformationPtr> checked = problem.levelSpaces();
+  checked.push_back(problem.certificateSi);
+  const spaces::StopScope stop(checked, deadline.stop());
 
   og::SimpleSetup setup(problem.full());
   setup.setStartAndGoalStates(problem.startState(), problem.goalState());

@@ -19,11 +19,15 @@ namespace qmp::problem {
 /// validator is a collision::DisplacementMotionValidator at the
 /// certificate's resolution (its own checker, so certification never
 /// shares scratch with planning). The certifier checks the stop condition
-/// it is given before each segment.
+/// it is given before each segment, and arms the validator's motion stop
+/// with it (spaces/motion_stop.h), so that one long segment ends at the
+/// stop too.
 Certifier makeCertifier(ompl::base::SpaceInformationPtr fine);
 
 /// The walk every certifier makes along a path: the first state, then each
-/// segment in order, looking at `stop` before each. `segmentValid(a, b,
+/// segment in order, looking at `stop` before each and after one that
+/// fails (a check that the stop cut short counts as stopped, not as a
+/// collision). `segmentValid(a, b,
 /// checks, failure)` adds its checks and, for a segment that fails, says
 /// how ("collides at fraction 0.4 of its length"). The caller sets the
 /// resolution.
