@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <future>
 #include <iomanip>
 #include <set>
 #include <sstream>
@@ -14,10 +15,12 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/tools/benchmark/MachineSpecs.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 #include <nlohmann/json.hpp>
 
+#include "bounded_run.h"
 #include "qmp/error.h"
 #include "qmp/problem/planner_factory.h"
 
@@ -162,8 +165,17 @@ struct RunRecord {
   ot::Benchmark::CompleteExperiment exp;
 };
 
+/// The spaces whose motion checks end with a run: every level's and the
+/// certificate's (a problem built from a file has one).
+std::vector<ob::SpaceInformationPtr> checkedSpaces(const problem::Problem& problem) {
+  std::vector<ob::SpaceInformationPtr> spaces = problem.levelSpaces();
+  spaces.push_back(problem.certificateSi);
+  return spaces;
+}
+
 RunRecord runOnce(const problem::Problem& problem, const std::string& plannerName,
-                  std::uint32_t seed, const BenchOptions& options) {
+                  std::uint32_t seed, const BenchOptions& options,
+                  std::chrono::steady_clock::time_point deadline) {
   problem::PlannerOptions po;
   po.params = paramsOf(options, plannerName);
   po.seed = seed;
@@ -178,27 +190,23 @@ RunRecord runOnce(const problem::Problem& problem, const std::string& plannerNam
   // and OMPL's QRRT, once set up, keeps a pointer into the first one.)
   for (const auto& level : problem.levels) refreshParams(level.si);
   refreshParams(planner->getSpaceInformation());
-  ot::Benchmark benchmark(setup, problem.name);
+  detail::BoundedBenchmark benchmark(setup, problem.name, checkedSpaces(problem));
+  benchmark.setDeadline(deadline);
   benchmark.addPlanner(planner);
   benchmark.setPlannerSwitchEvent([&problem](const ob::PlannerPtr& p) {
     refreshParams(problem.full());
     refreshParams(p->getSpaceInformation());
   });
   // Certification shares the run's time limit, as in `qmp plan`: it gets
-  // what the planner left, and a path it cannot finish checking in time
-  // counts as unsolved.
-  const double timeLimit = options.timeLimit;
-  benchmark.setPostRunEvent([&problem, timeLimit](const ob::PlannerPtr& p,
-                                                  ot::Benchmark::RunProperties& run) {
+  // what the planner and the path's properties left, and a path it cannot
+  // finish checking in time counts as unsolved.
+  benchmark.setPostRunEvent([&problem, &benchmark](const ob::PlannerPtr& p,
+                                                   ot::Benchmark::RunProperties& run) {
     if (!readBool(run, kSolvedKey) || !problem.certify) return;
     const auto path =
         std::dynamic_pointer_cast<og::PathGeometric>(p->getProblemDefinition()->getSolutionPath());
-    double used = 0.0;
-    if (const auto it = run.find(kTimeKey); it != run.end()) used = std::atof(it->second.c_str());
-    const auto deadline = std::chrono::steady_clock::now() +
-                          std::chrono::duration<double>(std::max(0.0, timeLimit - used));
-    const problem::Certifier::Stop stop = [deadline] {
-      return std::chrono::steady_clock::now() >= deadline;
+    const problem::Certifier::Stop stop = [end = benchmark.runEnd()] {
+      return std::chrono::steady_clock::now() >= end;
     };
     const problem::Certificate cert = path ? problem.certify(*path, stop)
                                            : problem::Certificate{false, 0.0, 0, "no geometric path"};
@@ -303,6 +311,15 @@ void writeFile(const std::string& path, const std::string& what,
     throw InputError("cannot write " + what + " '" + path + "'");
 }
 
+/// `start` + `runs` x `limit` seconds; the far future past 1e9 s.
+std::chrono::steady_clock::time_point scheduleEnd(std::chrono::steady_clock::time_point start,
+                                                  unsigned runs, double limit) {
+  const double seconds = runs * limit;
+  if (!(seconds < 1e9)) return std::chrono::steady_clock::time_point::max();
+  return start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                     std::chrono::duration<double>(seconds));
+}
+
 }  // namespace
 
 std::uint32_t runSeed(unsigned baseSeed, const std::string& problem, const std::string& planner,
@@ -327,7 +344,13 @@ std::uint32_t runSeed(unsigned baseSeed, const std::string& problem, const std::
 
 std::vector<LogExperiment> runCampaign(const std::vector<BenchProblem>& problems,
                                        const BenchOptions& options) {
+  const auto startedAt = options.startedAt.value_or(std::chrono::steady_clock::now());
   validate(options, problems.size());
+  // `lscpu`, for the logs, beside the runs rather than in one of them.
+  std::future<std::string> cpuInfo =
+      std::async(std::launch::async, [] { return ompl::machine::getCPUInfo(); });
+  const auto limit = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(options.timeLimit));
   const unsigned baseSeed =
       options.seed ? *options.seed : static_cast<unsigned>(1 + ompl::RNG::getSeed() % 2147483646u);
 
@@ -360,9 +383,13 @@ std::vector<LogExperiment> runCampaign(const std::vector<BenchProblem>& problems
     const std::string& plannerName = options.planners[l];
     const std::uint32_t seed = runSeed(baseSeed, exps[p].name, plannerName, r);
     const auto start = std::chrono::steady_clock::now();
+    // The run's limit covers its problem copy, planner, path properties and
+    // certificate, and the runs keep to the schedule from the start.
+    const std::chrono::steady_clock::time_point deadline =
+        std::min(start + limit, scheduleEnd(startedAt, done + 1, options.timeLimit));
     reseed(seed);
     const problem::Problem problem = problems[p].load();
-    RunRecord record = runOnce(problem, plannerName, seed, options);
+    RunRecord record = runOnce(problem, plannerName, seed, options, deadline);
     Properties& run = record.block.runs[0];
     run[kSeedKey] = std::to_string(seed);
     run[kRunIndexKey] = std::to_string(r);
@@ -384,6 +411,8 @@ std::vector<LogExperiment> runCampaign(const std::vector<BenchProblem>& problems
       options.progress(progress);
     }
   }
+  const std::string cpu = cpuInfo.get();
+  for (LogExperiment& exp : exps) exp.cpuInfo = cpu;
   return exps;
 }
 

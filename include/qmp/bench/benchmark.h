@@ -23,6 +23,7 @@
 /// run writes.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -57,7 +58,16 @@ struct BenchProblem {
 struct BenchOptions {
   std::vector<std::string> planners;  ///< names of problem::plannerNames()
   unsigned runs{10};
-  double timeLimit{10};  ///< seconds per run
+  /// Seconds per run. A run's limit covers building its copy of the
+  /// problem, the planner, the path's properties and its certification;
+  /// and run k (0-based, in this process's order) ends by startedAt +
+  /// (k + 1) timeLimit, so the first run also pays for what came before it
+  /// (process start, loading the problems once for their names), and the
+  /// whole benchmark holds to runs x timeLimit.
+  double timeLimit{10};
+  /// Where the schedule of the runs starts; unset: when runCampaign is
+  /// called. The CLI passes its process start.
+  std::optional<std::chrono::steady_clock::time_point> startedAt;
   /// The base seed of the runs' seeds; unset: one drawn from ompl::RNG's
   /// seed (then the runs differ from process to process).
   std::optional<unsigned> seed;
