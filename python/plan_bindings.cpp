@@ -1,8 +1,15 @@
 // qmp.plan and qmp.bench: the queries, run with the GIL released.
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <exception>
+#include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <pybind11/functional.h>
@@ -62,6 +69,51 @@ std::function<void(const std::string&)> progressCallback(const py::object& callb
       e.discard_as_unraisable("qmp.plan progress callback");
     }
   };
+}
+
+/// Runs `work` on a thread of its own while the calling thread, which holds
+/// the GIL on entry, waits with the GIL released and takes it every 50 ms to
+/// run Python's signal handlers (PyErr_CheckSignals: Python runs them only
+/// in its main thread, and only when asked while C++ runs). When one raises
+/// (Ctrl-C: KeyboardInterrupt), `cancel` is set, the work (which looks at
+/// it) is waited for, and the exception is raised.
+template <class T>
+T interruptible(std::atomic<bool>& cancel, const std::function<T()>& work) {
+  std::mutex mutex;
+  std::condition_variable finished;
+  bool done = false;
+  std::optional<T> result;
+  std::exception_ptr error;
+  std::thread worker([&] {
+    try {
+      result.emplace(work());
+    } catch (...) {
+      error = std::current_exception();
+    }
+    const std::lock_guard<std::mutex> lock(mutex);
+    done = true;
+    finished.notify_all();
+  });
+  bool interrupted = false;
+  {
+    py::gil_scoped_release release;
+    std::unique_lock<std::mutex> lock(mutex);
+    while (!finished.wait_for(lock, std::chrono::milliseconds(50), [&] { return done; })) {
+      if (interrupted) continue;
+      lock.unlock();
+      {
+        py::gil_scoped_acquire gil;
+        // The exception stays set in this thread's state until raised below.
+        interrupted = PyErr_CheckSignals() != 0;
+      }
+      if (interrupted) cancel = true;
+      lock.lock();
+    }
+  }
+  worker.join();
+  if (interrupted) throw py::error_already_set();
+  if (error) std::rethrow_exception(error);
+  return std::move(*result);
 }
 
 struct PyPlanResult {
@@ -175,12 +227,14 @@ py::list planQueries(const ProblemHandle& handle, const py::sequence& items,
       requestOf(std::move(planner), timeLimit, seed, params, simplify);
   problem::QueriesOptions options;
   options.reusePlanner = !freshPlanner;
-  std::vector<problem::PlanResult> results;
-  {
-    py::gil_scoped_release release;
-    std::lock_guard<std::mutex> lock(handle->mutex);
-    results = problem::planQueries(handle->problem, queries, request, options);
-  }
+  problem::PlanRequest interruptibleRequest = request;
+  std::atomic<bool> cancel{false};
+  interruptibleRequest.cancel = [&cancel] { return cancel.load(std::memory_order_relaxed); };
+  std::vector<problem::PlanResult> results =
+      interruptible<std::vector<problem::PlanResult>>(cancel, [&] {
+        std::lock_guard<std::mutex> lock(handle->mutex);
+        return problem::planQueries(handle->problem, queries, interruptibleRequest, options);
+      });
   py::list out;
   for (problem::PlanResult& r : results) {
     r.plannerObject.reset();
@@ -196,13 +250,14 @@ PyPlanResult plan(const ProblemHandle& handle, std::optional<std::string> planne
   problem::PlanRequest request = requestOf(std::move(planner), timeLimit, seed, params, simplify);
   request.threads = threads;
   request.progress = progressCallback(progress);
+  std::atomic<bool> cancel{false};
+  request.cancel = [&cancel] { return cancel.load(std::memory_order_relaxed); };
   PyPlanResult out;
   out.dimension = handle->problem.start.size();
-  {
-    py::gil_scoped_release release;
+  out.result = interruptible<problem::PlanResult>(cancel, [&] {
     std::lock_guard<std::mutex> lock(handle->mutex);
-    out.result = problem::planRace(handle->problem, handle->source, request);
-  }
+    return problem::planRace(handle->problem, handle->source, request);
+  });
   out.result.plannerObject.reset();
   return out;
 }
@@ -244,7 +299,8 @@ void bindPlan(py::module_& m) {
         "progress, if given, is called about once a second with a line of text. "
         "threads > 1 races that many planners seeded seed, seed+1, ... on copies of "
         "the problem rebuilt from its file or spec; the first certified path wins "
-        "(result.winner), so the result depends on timing. "
+        "(result.winner), so the result depends on timing. Ctrl-C stops it within "
+        "about 50 ms and raises KeyboardInterrupt. "
         "Raises qmp.InputError for an unknown planner or parameter.");
   m.def("plan_queries", &planQueries, py::arg("problem"), py::arg("queries"),
         py::arg("planner") = py::none(), py::arg("time_limit") = py::none(),
@@ -253,7 +309,7 @@ void bindPlan(py::module_& m) {
         "Plans several queries, (start, goal) pairs or dicts {name, start, goal} in the "
         "order of problem.start, one after the other with one planner (QMP and PRM "
         "keep their roadmaps; fresh_planner=True makes a new one per query). "
-        "time_limit applies to each query. Returns a list of qmp.PlanResult; a query "
+        "time_limit applies to each query; Ctrl-C stops them and raises KeyboardInterrupt. Returns a list of qmp.PlanResult; a query "
         "whose start or goal is invalid gets that status. Raises qmp.InputError for a "
         "query that is not two lists of len(problem.start) numbers.");
   m.def("bench", &bench, py::arg("problem"),

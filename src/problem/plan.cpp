@@ -373,7 +373,7 @@ PlanResult plan(const Problem& problem, const PlanRequest& request) {
         "plan: threads > 1 races planners on copies of the problem; call planRace "
         "(qmp/problem/race.h) with a way to build them");
   ob::PlannerPtr planner;
-  return detail::planWith(problem, request, planner, nullptr);
+  return detail::planWith(problem, request, planner, request.cancel);
 }
 
 }  // namespace qmp::problem

@@ -121,7 +121,7 @@ std::vector<PlanResult> planQueries(const Problem& problem, const std::vector<Qu
     current.goal = q.goal;
     if (!options.reusePlanner || (!results.empty() && !keepsRoadmaps(results.front().planner)))
       planner.reset();
-    results.push_back(detail::planWith(current, request, planner, nullptr));
+    results.push_back(detail::planWith(current, request, planner, request.cancel));
   }
   return results;
 }

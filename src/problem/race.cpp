@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <exception>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -62,7 +63,10 @@ PlanResult planRace(const Problem& problem, const ProblemSource& source,
     const Problem& p = racer == 0 ? problem : *copies[racer - 1];
     try {
       ompl::base::PlannerPtr planner;
-      results[racer] = detail::planWith(p, mine, planner, [&finish] { return finish.done.load(); });
+      const std::function<bool()>& cancel = request.cancel;
+      results[racer] = detail::planWith(p, mine, planner, [&finish, &cancel] {
+        return finish.done.load() || (cancel && cancel());
+      });
       if (results[racer].solved()) finish.solved(racer);
     } catch (...) {
       finish.failed(std::current_exception());

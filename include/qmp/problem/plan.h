@@ -50,6 +50,11 @@ struct PlanRequest {
   /// Planners raced on copies of the problem (planRace, race.h); plan()
   /// takes only 1.
   unsigned threads{1};
+  /// Asked from the planner's threads (also during one long motion check):
+  /// once it returns true, planning, certification and simplification stop
+  /// as at the time limit. Must be thread-safe and cheap (an atomic load).
+  /// The Python module's Ctrl-C sets it. Empty: none.
+  std::function<bool()> cancel;
 };
 
 /// The size of one level's graph; edges unknown for QRRT's trees.
