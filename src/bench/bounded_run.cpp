@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <condition_variable>
+#include <iostream>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -115,7 +116,8 @@ std::optional<std::pair<std::size_t, std::size_t>> knownGraphSize(const ob::Plan
   return std::nullopt;
 }
 
-/// Logs an error of a benchmark event as OMPL's benchmark does, and goes on.
+/// Reports an error of a run's step on stderr and to OMPL's log, as OMPL's
+/// benchmark does, and goes on.
 template <class F>
 void guarded(const std::string& what, F&& f) {
   try {
@@ -123,6 +125,7 @@ void guarded(const std::string& what, F&& f) {
   } catch (const std::runtime_error& e) {
     std::ostringstream msg;
     msg << "There was an error " << what << ": " << e.what();
+    std::cerr << msg.str() << std::endl;
     OMPL_ERROR("%s", msg.str().c_str());
   }
 }
