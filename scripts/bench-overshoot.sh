@@ -87,7 +87,8 @@ for problem in "${problems[@]}"; do
         /usr/bin/time -f '%U %S' -o "$work/cpu" "$qmp" "${args[@]}" >"$work/stdout" 2>"$work/stderr" ||
           rc=$?
         t1=$EPOCHREALTIME
-        read -r user system <"$work/cpu" || { user=0; system=0; }
+        # (the last line: a failed command's first says how it exited)
+        read -r user system < <(tail -n 1 "$work/cpu") || { user=0; system=0; }
         printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\t%.4f\t%.4f\t%.2f\t%s\t%.4f\n' "$command" "$name" \
           "$planner" "$limit" "$seed" "$repeat" "$rc" "$(awk "BEGIN{print $t1 - $t0}")" \
           "$(awk "BEGIN{print $t1 - $t0 - $limit}")" "$(awk "BEGIN{print $user + $system}")" \

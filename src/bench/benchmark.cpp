@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <future>
 #include <iomanip>
 #include <set>
 #include <sstream>
@@ -311,6 +310,25 @@ void writeFile(const std::string& path, const std::string& what,
     throw InputError("cannot write " + what + " '" + path + "'");
 }
 
+/// The machine's CPU for the logs. OMPL runs `lscpu` for it (20 to 150 ms
+/// under load, the time of a short run); on Linux the number of processors
+/// and what /proc/cpuinfo says of the first are read instead.
+std::string cpuInfo() {
+  std::ifstream in("/proc/cpuinfo");
+  if (!in) return ompl::machine::getCPUInfo();
+  static const char* const kKeys[] = {"vendor_id", "model name", "cpu family", "model",
+                                      "stepping",  "cpu MHz",    "cache size", "flags"};
+  std::ostringstream first;
+  unsigned processors = 0;
+  for (std::string line; std::getline(in, line);) {
+    const std::string key = line.substr(0, line.find_first_of("\t:"));
+    if (key == "processor") ++processors;
+    if (processors == 1 && std::find(std::begin(kKeys), std::end(kKeys), key) != std::end(kKeys))
+      first << line << '\n';
+  }
+  return "CPU(s): " + std::to_string(processors) + "\n" + first.str();
+}
+
 /// `start` + `runs` x `limit` seconds; the far future past 1e9 s.
 std::chrono::steady_clock::time_point scheduleEnd(std::chrono::steady_clock::time_point start,
                                                   unsigned runs, double limit) {
@@ -346,9 +364,6 @@ std::vector<LogExperiment> runCampaign(const std::vector<BenchProblem>& problems
                                        const BenchOptions& options) {
   const auto startedAt = options.startedAt.value_or(std::chrono::steady_clock::now());
   validate(options, problems.size());
-  // `lscpu`, for the logs, beside the runs rather than in one of them.
-  std::future<std::string> cpuInfo =
-      std::async(std::launch::async, [] { return ompl::machine::getCPUInfo(); });
   const auto limit = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
       std::chrono::duration<double>(options.timeLimit));
   const unsigned baseSeed =
@@ -411,7 +426,7 @@ std::vector<LogExperiment> runCampaign(const std::vector<BenchProblem>& problems
       options.progress(progress);
     }
   }
-  const std::string cpu = cpuInfo.get();
+  const std::string cpu = cpuInfo();
   for (LogExperiment& exp : exps) exp.cpuInfo = cpu;
   return exps;
 }

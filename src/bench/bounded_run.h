@@ -23,8 +23,7 @@
 // - the setup information leaves out what SimpleSetup::print measures by
 //   sampling (1000 states and 1000 motions, seconds with huge bounds);
 // - the machine's CPU information is left to the caller (OMPL runs `lscpu`
-//   for it, 30 to 150 ms under load; runCampaign runs it once, beside the
-//   runs).
+//   for it, 20 to 150 ms under load; runCampaign reads /proc/cpuinfo).
 #pragma once
 
 #include <chrono>

@@ -126,7 +126,7 @@ std::vector<LevelStatistics> levelSizes(const ob::PlannerPtr& planner, const Pro
       sizes.push_back({problem.levels[k].name, static_cast<std::size_t>(nodes[k]), std::nullopt});
     return sizes;
   }
-  // PRM's counts, without copying its roadmap (seconds for a big one).
+  // PRM's counts, without copying its roadmap (0.13 s after a 1 s run).
   if (auto prm = std::dynamic_pointer_cast<og::PRM>(planner)) {
     sizes.push_back({problem.levels.back().name, prm->milestoneCount(), prm->edgeCount()});
     return sizes;
