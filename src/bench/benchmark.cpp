@@ -14,10 +14,12 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/tools/benchmark/MachineSpecs.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 #include <nlohmann/json.hpp>
 
+#include "bounded_run.h"
 #include "qmp/error.h"
 #include "qmp/problem/certifying_planner.h"
 #include "qmp/problem/planner_factory.h"
@@ -200,8 +202,17 @@ struct RunRecord {
   ot::Benchmark::CompleteExperiment exp;
 };
 
+/// The spaces whose motion checks end with a run: every level's and the
+/// certificate's (a problem built from a file has one).
+std::vector<ob::SpaceInformationPtr> checkedSpaces(const problem::Problem& problem) {
+  std::vector<ob::SpaceInformationPtr> spaces = problem.levelSpaces();
+  spaces.push_back(problem.certificateSi);
+  return spaces;
+}
+
 RunRecord runOnce(const problem::Problem& problem, const std::string& plannerName,
-                  std::uint32_t seed, const BenchOptions& options) {
+                  std::uint32_t seed, const BenchOptions& options,
+                  std::chrono::steady_clock::time_point deadline) {
   problem::PlannerOptions po;
   po.params = paramsOf(options, plannerName);
   po.seed = seed;
@@ -217,7 +228,8 @@ RunRecord runOnce(const problem::Problem& problem, const std::string& plannerNam
   // and OMPL's QRRT, once set up, keeps a pointer into the first one.)
   for (const auto& level : problem.levels) refreshParams(level.si);
   refreshParams(planner->getSpaceInformation());
-  ot::Benchmark benchmark(setup, problem.name);
+  detail::BoundedBenchmark benchmark(setup, problem.name, checkedSpaces(problem));
+  benchmark.setDeadline(deadline);
   benchmark.addPlanner(planner);
   benchmark.setPlannerSwitchEvent([&problem](const ob::PlannerPtr& p) {
     refreshParams(problem.full());
@@ -324,6 +336,34 @@ void writeFile(const std::string& path, const std::string& what,
     throw InputError("cannot write " + what + " '" + path + "'");
 }
 
+/// The machine's CPU for the logs. OMPL runs `lscpu` for it (20 to 150 ms
+/// under load, the time of a short run); on Linux the number of processors
+/// and what /proc/cpuinfo says of the first are read instead.
+std::string cpuInfo() {
+  std::ifstream in("/proc/cpuinfo");
+  if (!in) return ompl::machine::getCPUInfo();
+  static const char* const kKeys[] = {"vendor_id", "model name", "cpu family", "model",
+                                      "stepping",  "cpu MHz",    "cache size", "flags"};
+  std::ostringstream first;
+  unsigned processors = 0;
+  for (std::string line; std::getline(in, line);) {
+    const std::string key = line.substr(0, line.find_first_of("\t:"));
+    if (key == "processor") ++processors;
+    if (processors == 1 && std::find(std::begin(kKeys), std::end(kKeys), key) != std::end(kKeys))
+      first << line << '\n';
+  }
+  return "CPU(s): " + std::to_string(processors) + "\n" + first.str();
+}
+
+/// `start` + `runs` x `limit` seconds; the far future past 1e9 s.
+std::chrono::steady_clock::time_point scheduleEnd(std::chrono::steady_clock::time_point start,
+                                                  unsigned runs, double limit) {
+  const double seconds = runs * limit;
+  if (!(seconds < 1e9)) return std::chrono::steady_clock::time_point::max();
+  return start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                     std::chrono::duration<double>(seconds));
+}
+
 }  // namespace
 
 std::uint32_t runSeed(unsigned baseSeed, const std::string& problem, const std::string& planner,
@@ -348,7 +388,10 @@ std::uint32_t runSeed(unsigned baseSeed, const std::string& problem, const std::
 
 std::vector<LogExperiment> runCampaign(const std::vector<BenchProblem>& problems,
                                        const BenchOptions& options) {
+  const auto startedAt = options.startedAt.value_or(std::chrono::steady_clock::now());
   validate(options, problems.size());
+  const auto limit = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(options.timeLimit));
   const unsigned baseSeed =
       options.seed ? *options.seed : static_cast<unsigned>(1 + ompl::RNG::getSeed() % 2147483646u);
 
@@ -381,9 +424,13 @@ std::vector<LogExperiment> runCampaign(const std::vector<BenchProblem>& problems
     const std::string& plannerName = options.planners[l];
     const std::uint32_t seed = runSeed(baseSeed, exps[p].name, plannerName, r);
     const auto start = std::chrono::steady_clock::now();
+    // The run's limit covers its problem copy, planner, path properties and
+    // certificate, and the runs keep to the schedule from the start.
+    const std::chrono::steady_clock::time_point deadline =
+        std::min(start + limit, scheduleEnd(startedAt, done + 1, options.timeLimit));
     reseed(seed);
     const problem::Problem problem = problems[p].load();
-    RunRecord record = runOnce(problem, plannerName, seed, options);
+    RunRecord record = runOnce(problem, plannerName, seed, options, deadline);
     Properties& run = record.block.runs[0];
     run[kSeedKey] = std::to_string(seed);
     run[kRunIndexKey] = std::to_string(r);
@@ -405,6 +452,8 @@ std::vector<LogExperiment> runCampaign(const std::vector<BenchProblem>& problems
       options.progress(progress);
     }
   }
+  const std::string cpu = cpuInfo();
+  for (LogExperiment& exp : exps) exp.cpuInfo = cpu;
   return exps;
 }
 
