@@ -58,14 +58,15 @@ void GraphSearch::dijkstra(Done done) {
     settled_[v] = true;
     if (done(v)) return;
     for (EdgeId e : graph_->incident(v)) {
-      relax(graph_->other(e, v), d + graph_->edge(e).length, v);
+      relax(graph_->other(e, v), d + (weights_ ? (*weights_)[e] : graph_->edge(e).length), v);
     }
   }
 }
 
 void GraphSearch::run(const Roadmap& graph, const GraphPoint& source,
-                      const std::vector<GraphPoint>& targets) {
+                      const std::vector<GraphPoint>& targets, const std::vector<double>* weights) {
   start(graph, source);
+  weights_ = weights;
   std::size_t remaining = 0;
   auto mark = [&](VertexId v) {
     if (targetStamp_[v] != generation_) {
@@ -90,6 +91,7 @@ void GraphSearch::run(const Roadmap& graph, const GraphPoint& source,
 
 void GraphSearch::runAll(const Roadmap& graph, const GraphPoint& source) {
   start(graph, source);
+  weights_ = nullptr;
   dijkstra([](VertexId) { return false; });
 }
 

@@ -17,7 +17,7 @@ constexpr double kTiny = 1e-12;
 }  // namespace
 
 Level::Level(std::size_t index, ob::SpaceInformationPtr si, Level* lower,
-             const QMPSettings& settings, ompl::RNG& rng, AtomicStats& progress)
+             const QMPSettings& settings, ompl::RNG& rng, AtomicStats& progress, bool optimal)
     : index_(index),
       si_(std::move(si)),
       quotient_(si_->getStateSpace(), lower ? lower->si_->getStateSpace() : nullptr),
@@ -25,6 +25,7 @@ Level::Level(std::size_t index, ob::SpaceInformationPtr si, Level* lower,
       settings_(settings),
       rng_(rng),
       progress_(progress),
+      optimal_(optimal),
       graph_(si_->getStateSpace()),
       nn_(std::make_shared<ompl::NearestNeighborsGNATNoThreadSafety<VertexId>>()),
       qRand_(si_->getStateSpace()),
@@ -73,6 +74,7 @@ void Level::endQuery() {
   pathEdges_.clear();
   pathPrefix_.clear();
   pathLength_ = 0.0;
+  pathCost_ = 0.0;
   pathGoal_ = 0;
   pathSamples_ = 0;
   growsSincePath_ = 0;
@@ -195,6 +197,9 @@ bool Level::restrictionsTurn() {
       lower_->pathVertices_.empty()) {
     return false;
   }
+  // QMP* improves a level's path with its roadmap alone once it has one:
+  // the restriction's sections are RRT-Connect paths, not shorter ones.
+  if (optimal_ && solved_) return false;
   // The share diminishes with the iterations spent over one p_{k-1}, as
   // the paper's path bias does with its samples: a p_{k-1} without a
   // section leaves the roadmap more and more of the level's turns.
@@ -265,7 +270,7 @@ void Level::connectNew(VertexId v, const ob::PlannerTerminationCondition& ptc) {
     (void)d;
     if (ptc) break;
     if (!settings_.connectWithinComponent && graph_.sameComponent(n, v)) continue;
-    if (lower_ == nullptr || settings_.connect == ConnectStrategy::Straight) {
+    if (straightConnect()) {
       connectStraight(n, v, ptc);
     } else {
       connectAlongGraph(n, v);
@@ -273,12 +278,22 @@ void Level::connectNew(VertexId v, const ob::PlannerTerminationCondition& ptc) {
   }
 }
 
+unsigned Level::neighbourCount() const {
+  if (!optimal_) return settings_.nearestNeighbors;
+  // PRM*'s k(n) (Karaman and Frazzoli 2011), n counting the new vertex, as
+  // OMPL's KStarStrategy counts it.
+  const double n = static_cast<double>(graph_.vertexCount());
+  const double d = std::max(1.0, static_cast<double>(si_->getStateDimension()));
+  return static_cast<unsigned>(std::ceil(std::exp(1.0) * (1.0 + 1.0 / d) * std::log(n)));
+}
+
 void Level::neighbours(VertexId v) {
   ranked_.clear();
   if (nn_->size() == 0) return;
-  const unsigned R = settings_.nearestNeighbors;
+  const unsigned R = neighbourCount();
+  if (R == 0) return;
   const bool graphMetric = lower_ != nullptr && settings_.metric == Metric::Graph;
-  const bool graphConnect = lower_ != nullptr && settings_.connect == ConnectStrategy::Graph;
+  const bool graphConnect = !straightConnect();
   nn_->nearestK(v, graphMetric ? settings_.candidateFactor * R : R, candidates_);
   if (!graphMetric && !graphConnect) {
     for (VertexId c : candidates_)
@@ -323,7 +338,7 @@ VertexId Level::extend(VertexId prev, const ob::State* state, GraphPoint anchor)
 }
 
 std::pair<VertexId, bool> Level::step(VertexId prev, const ob::State* target, GraphPoint prevAnchor,
-                                      GraphPoint targetAnchor, VertexId existing) {
+                                      GraphPoint targetAnchor, VertexId existing, bool partial) {
   std::pair<ob::State*, double> lv{lastValid_.get(), 0.0};
   addRoadmapWork(
       static_cast<double>(si_->getStateSpace()->validSegmentCount(graph_.state(prev), target)));
@@ -337,14 +352,16 @@ std::pair<VertexId, bool> Level::step(VertexId prev, const ob::State* target, Gr
   }
   ++stats_.rejectedEdges;
   // Algorithm 2: the edge grows up to the last valid configuration.
-  if (lv.second > kTiny && si_->distance(graph_.state(prev), lastValid_.get()) > kTiny) {
+  if (partial && lv.second > kTiny &&
+      si_->distance(graph_.state(prev), lastValid_.get()) > kTiny) {
     return {extend(prev, lastValid_.get(), between(prevAnchor, targetAnchor, lv.second)), false};
   }
   return {prev, false};
 }
 
 void Level::connectStraight(VertexId from, VertexId to, const ob::PlannerTerminationCondition&) {
-  step(from, graph_.state(to), graph_.anchor(from), graph_.anchor(to), to);
+  // QMP* connects as PRM* does: an edge is the whole motion or nothing.
+  step(from, graph_.state(to), graph_.anchor(from), graph_.anchor(to), to, !optimal_);
 }
 
 void Level::connectAlongGraph(VertexId from, VertexId to) {
@@ -412,11 +429,25 @@ GraphPoint Level::between(const GraphPoint& p, const GraphPoint& q, double f) co
 
 // --- solutions ------------------------------------------------------------
 
+void Level::setMotionCost(MotionCost cost) {
+  motionCost_ = std::move(cost);
+  edgeCosts_.clear();
+  if (!pathVertices_.empty()) pathCost_ = kInf;  // any path found next is new
+}
+
 bool Level::updatePath() {
   growsSincePath_ = 0;
   targets_.clear();
   for (VertexId g : goals_) targets_.push_back(GraphPoint::atVertex(g));
-  selfSearch_.run(graph_, GraphPoint::atVertex(start_), targets_);
+  const std::vector<double>* weights = nullptr;
+  if (motionCost_) {
+    for (auto e = static_cast<EdgeId>(edgeCosts_.size()); e < graph_.edgeIdBound(); ++e) {
+      const auto& edge = graph_.edge(e);
+      edgeCosts_.push_back(std::max(0.0, motionCost_(graph_.state(edge.a), graph_.state(edge.b))));
+    }
+    weights = &edgeCosts_;
+  }
+  selfSearch_.run(graph_, GraphPoint::atVertex(start_), targets_, weights);
   double d = kInf;
   std::size_t nearest = 0;
   for (std::size_t j = 0; j < goals_.size(); ++j) {
@@ -427,7 +458,7 @@ bool Level::updatePath() {
     }
   }
   if (d == kInf) return false;
-  const bool improved = pathVertices_.empty() || d < pathLength_ - 1e-9 * std::max(1.0, d);
+  const bool improved = pathVertices_.empty() || d < pathCost_ - 1e-9 * std::max(1.0, d);
   if (!improved) return false;
   const VertexId goal = goals_[nearest];
   pathGoal_ = nearest;
@@ -443,7 +474,10 @@ bool Level::updatePath() {
     pathEdges_.push_back(e);
     pathPrefix_.push_back(pathPrefix_.back() + graph_.edge(e).length);
   }
-  pathLength_ = d;
+  // Without a motion cost the search's distance is the length (kept as
+  // it was computed, so that the lower path's parameter is unchanged).
+  pathLength_ = weights ? pathPrefix_.back() : d;
+  pathCost_ = d;
   return true;
 }
 
@@ -453,6 +487,7 @@ void Level::rejectPathSegment(std::size_t segment) {
   pathEdges_.clear();
   pathPrefix_.clear();
   pathLength_ = 0.0;
+  pathCost_ = 0.0;
   solved_ = false;
   publish();
 }

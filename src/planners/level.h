@@ -5,6 +5,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -29,8 +30,14 @@ struct AtomicStats {
 
 class Level {
  public:
+  /// The cost of a straight motion, for a path cost other than length.
+  using MotionCost = std::function<double(const ompl::base::State*, const ompl::base::State*)>;
+
+  /// `optimal`: the star strategy of QMP* (PRM*'s k(n) neighbours, no
+  /// partial edges from a sample's connections, no restriction search once
+  /// solved).
   Level(std::size_t index, ompl::base::SpaceInformationPtr si, Level* lower,
-        const QMPSettings& settings, ompl::RNG& rng, AtomicStats& progress);
+        const QMPSettings& settings, ompl::RNG& rng, AtomicStats& progress, bool optimal = false);
 
   /// Starts a query: adds the start and the goals (the projections of the
   /// full robot's) as vertices. On a roadmap kept from an earlier query
@@ -51,9 +58,13 @@ class Level {
 
   /// True once the start and a goal are in one component (union-find).
   bool connected() const;
-  /// Recomputes p_k, the shortest path on G_k to the nearest goal. Returns
-  /// true if it is new or shorter than before.
+  /// Recomputes p_k, the shortest path on G_k to the nearest goal (the
+  /// cheapest, with a motion cost). Returns true if it is new or shorter
+  /// (cheaper) than before.
   bool updatePath();
+  /// Ranks paths by the sum of `cost` over their edges instead of by
+  /// length (null: by length); the current path counts as new again.
+  void setMotionCost(MotionCost cost);
   /// The lower level has a new (or shorter) solution path: restarts the
   /// search of its restriction and lifts it (if lift_path is on).
   void onNewLowerPath(const ompl::base::PlannerTerminationCondition& ptc);
@@ -69,6 +80,8 @@ class Level {
   VertexId start() const { return start_; }
   const std::vector<VertexId>& goals() const { return goals_; }
   double pathLength() const { return pathLength_; }
+  /// p_k's length, or its cost under the motion cost if one is set.
+  double pathCost() const { return pathCost_; }
   const Roadmap& graph() const { return graph_; }
   const ompl::base::SpaceInformationPtr& si() const { return si_; }
   const spaces::QuotientSpace& quotient() const { return quotient_; }
@@ -85,6 +98,9 @@ class Level {
   const QMPSettings& settings_;
   ompl::RNG& rng_;
   AtomicStats& progress_;
+  bool optimal_;
+  MotionCost motionCost_;
+  std::vector<double> edgeCosts_;  // by EdgeId, under motionCost_, filled as edges come
 
   Roadmap graph_;
   std::shared_ptr<ompl::NearestNeighbors<VertexId>> nn_;
@@ -100,6 +116,7 @@ class Level {
   std::vector<EdgeId> pathEdges_;
   std::vector<double> pathPrefix_;  // cumulative length at each path vertex
   double pathLength_{0.0};
+  double pathCost_{0.0};
   std::size_t pathSamples_{0};  // samples drawn from the lower path
   std::size_t growsSincePath_{0};
 
@@ -135,6 +152,15 @@ class Level {
     roadmapWork_ += work;
     stats_.roadmapWork += work;
   }
+  /// R, or PRM*'s k(n) = ceil(e (1 + 1/d) log n) with the star strategy
+  /// (n vertices, d the level's dimension).
+  unsigned neighbourCount() const;
+  /// Whether a sample's edges are straight: on level 1, with
+  /// connect=straight, and always in QMP*, whose k(n) graph connects
+  /// would add a vertex per lower vertex crossed (docs/design.md).
+  bool straightConnect() const {
+    return lower_ == nullptr || optimal_ || settings_.connect == ConnectStrategy::Straight;
+  }
   void neighbours(VertexId v);
   /// Adds v to the nearest-neighbour structure and connects it to its R
   /// neighbours (Algorithm 2).
@@ -147,8 +173,10 @@ class Level {
   /// Checks prev -> target; on success adds the target (or links the
   /// existing vertex `existing`); on failure adds the last valid state.
   /// Returns the vertex reached and whether the whole motion was valid.
+  /// `partial` false: a failed motion adds nothing.
   std::pair<VertexId, bool> step(VertexId prev, const ompl::base::State* target,
-                                 GraphPoint prevAnchor, GraphPoint targetAnchor, VertexId existing);
+                                 GraphPoint prevAnchor, GraphPoint targetAnchor, VertexId existing,
+                                 bool partial = true);
   /// A point a fraction f of the way between two points of G_{k-1} that
   /// share an edge (or a vertex).
   GraphPoint between(const GraphPoint& p, const GraphPoint& q, double f) const;

@@ -1,11 +1,15 @@
 #include "qmp/planners/qmp.h"
 
 #include <algorithm>
+#include <atomic>
+#include <limits>
 #include <sstream>
 
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/goals/GoalStates.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/String.h>
 
 #include "level.h"
 #include "params.h"
@@ -22,8 +26,8 @@ namespace og = ompl::geometric;
 // O(K) per iteration against the motion checks of one growth.
 class QMP::Impl {
  public:
-  Impl(std::vector<ob::SpaceInformationPtr> spaces, const QMPSettings& settings)
-      : spaces_(std::move(spaces)), settings_(settings) {
+  Impl(std::vector<ob::SpaceInformationPtr> spaces, const QMPSettings& settings, bool star)
+      : spaces_(std::move(spaces)), settings_(settings), star_(star) {
     for (std::size_t k = 0; k < spaces_.size(); ++k) {
       progress_.push_back(std::make_unique<AtomicStats>());
     }
@@ -35,7 +39,7 @@ class QMP::Impl {
     for (std::size_t k = 0; k < spaces_.size(); ++k) {
       Level* lower = k == 0 ? nullptr : levels_.back().get();
       levels_.push_back(
-          std::make_unique<Level>(k, spaces_[k], lower, settings_, rng_, *progress_[k]));
+          std::make_unique<Level>(k, spaces_[k], lower, settings_, rng_, *progress_[k], star_));
       progress_[k]->vertices = 0;
       progress_[k]->edges = 0;
     }
@@ -45,6 +49,13 @@ class QMP::Impl {
     initialised_ = false;
     queryCleared_ = false;
     query_ = Query{};
+    opt_.reset();
+    forgetBest();
+  }
+
+  void forgetBest() {
+    haveBest_ = false;
+    bestCost_.store(std::numeric_limits<double>::infinity(), std::memory_order_relaxed);
   }
 
   ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc, QMP& planner);
@@ -54,6 +65,13 @@ class QMP::Impl {
 
   std::vector<ob::SpaceInformationPtr> spaces_;
   const QMPSettings& settings_;
+  const bool star_;
+  // QMP*: the objective of the last solve() and the best path's cost under
+  // it (an atomic for the progress property).
+  ob::OptimizationObjectivePtr opt_, lengthObjective_;
+  ob::Cost best_;
+  bool haveBest_{false};
+  std::atomic<double> bestCost_{std::numeric_limits<double>::infinity()};
   ompl::RNG rng_;
   std::vector<std::unique_ptr<AtomicStats>> progress_;
   std::vector<std::unique_ptr<Level>> levels_;
@@ -88,6 +106,24 @@ class QMP::Impl {
   /// Handles the newest level after it connected; true if the full robot
   /// now has a certified path.
   bool onConnected(const ob::PlannerTerminationCondition& ptc, QMP& planner);
+  /// Re-checks and certifies the full robot's p_K; true if it passed (and
+  /// was added to the problem definition, if QMP* found none cheaper).
+  bool offerTopPath(QMP& planner);
+  /// QMP*: the problem's objective (path length if none), and the top
+  /// level's path costs under it.
+  void useObjective(QMP& planner);
+  /// Growths of a solved level between updates of its path: path_refresh,
+  /// and in QMP* at least n/16 for n vertices, so that the searches (over
+  /// about n k(n) edges each) cost about as much as the growths between.
+  std::size_t refreshInterval(const Level& level) const {
+    const std::size_t every = settings_.pathRefreshInterval;
+    return star_ ? std::max(every, level.graph().vertexCount() / 16) : every;
+  }
+  /// QMP*: whether the best path meets the objective's threshold.
+  bool satisfied() const { return star_ && haveBest_ && opt_->isSatisfied(best_); }
+  /// The loop of Algorithm 3 until the termination condition (or, for QMP,
+  /// the first path); true if the full robot has a path.
+  bool grow(const ob::PlannerTerminationCondition& ptc, QMP& planner);
   std::string levelName(std::size_t k) const {
     return "level " + std::to_string(k + 1) + " (" +
            spaces::describeSpace(*spaces_[k]->getStateSpace()) + ")";
@@ -227,6 +263,7 @@ ob::PlannerStatus QMP::Impl::beginQuery(QMP& planner) {
   // its start, goals and paths, and the old solutions are not solutions.
   for (auto& level : levels_) level->endQuery();
   if (initialised_ && query_.pdef == pdef.get()) pdef->clearSolutionPaths();
+  forgetBest();
   starts_ = std::move(start);
   goals_ = std::move(goals);
   query_ = describeQuery(*pdef);
@@ -256,29 +293,73 @@ bool QMP::Impl::onConnected(const ob::PlannerTerminationCondition& ptc, QMP& pla
       activate(active_, ptc);
       continue;
     }
-    // The full robot: re-validate the path before anyone sees it.
-    const auto& si = L.si();
-    auto path = std::make_shared<og::PathGeometric>(si);
-    for (VertexId v : L.path()) path->append(L.graph().state(v));
-    int failed = -1;
-    for (std::size_t i = 0; i + 1 < path->getStateCount() && failed < 0; ++i) {
-      if (!si->isValid(path->getState(i + 1)) ||
-          !si->checkMotion(path->getState(i), path->getState(i + 1))) {
-        failed = static_cast<int>(i);
-      }
-    }
-    if (failed < 0 && certifier_) failed = certifier_(*path);
-    if (failed >= 0) {
-      OMPL_WARN("%s: path segment %d failed the re-check; removing it and searching on",
-                planner.getName().c_str(), failed);
-      L.rejectPathSegment(static_cast<std::size_t>(failed));
-      return false;
-    }
-    L.setSolved(true);
-    planner.getProblemDefinition()->addSolutionPath(path, false, 0.0, planner.getName());
-    return true;
+    return offerTopPath(planner);
   }
   return false;
+}
+
+bool QMP::Impl::offerTopPath(QMP& planner) {
+  // The full robot: re-validate the path before anyone sees it.
+  Level& L = *levels_.back();
+  const auto& si = L.si();
+  auto path = std::make_shared<og::PathGeometric>(si);
+  for (VertexId v : L.path()) path->append(L.graph().state(v));
+  int failed = -1;
+  for (std::size_t i = 0; i + 1 < path->getStateCount() && failed < 0; ++i) {
+    if (!si->isValid(path->getState(i + 1)) ||
+        !si->checkMotion(path->getState(i), path->getState(i + 1))) {
+      failed = static_cast<int>(i);
+    }
+  }
+  if (failed < 0 && certifier_) failed = certifier_(*path);
+  if (failed >= 0) {
+    OMPL_WARN("%s: path segment %d failed the re-check; removing it and searching on",
+              planner.getName().c_str(), failed);
+    L.rejectPathSegment(static_cast<std::size_t>(failed));
+    return false;
+  }
+  L.setSolved(true);
+  const auto& pdef = planner.getProblemDefinition();
+  if (!star_) {
+    pdef->addSolutionPath(path, false, 0.0, planner.getName());
+    return true;
+  }
+  const ob::Cost cost = path->cost(opt_);
+  if (haveBest_ && !opt_->isCostBetterThan(cost, best_)) return true;
+  best_ = cost;
+  haveBest_ = true;
+  bestCost_.store(cost.value(), std::memory_order_relaxed);
+  ob::PlannerSolution solution(path);
+  solution.setPlannerName(planner.getName());
+  solution.setOptimized(opt_, cost, opt_->isSatisfied(cost));
+  pdef->addSolutionPath(solution);
+  if (const auto& report = pdef->getIntermediateSolutionCallback()) {
+    std::vector<const ob::State*> states(path->getStates().begin(), path->getStates().end());
+    report(&planner, states, cost);
+  }
+  return true;
+}
+
+void QMP::Impl::useObjective(QMP& planner) {
+  const auto& pdef = planner.getProblemDefinition();
+  ob::OptimizationObjectivePtr opt = pdef->getOptimizationObjective();
+  if (!opt) {
+    // As OMPL's PRMstar: path length, whose default threshold (0) no path meets.
+    if (!lengthObjective_)
+      lengthObjective_ = std::make_shared<ob::PathLengthOptimizationObjective>(spaces_.back());
+    opt = lengthObjective_;
+  }
+  if (opt == opt_) return;
+  opt_ = opt;
+  Level& top = *levels_.back();
+  forgetBest();  // a new objective: the best path is measured anew
+  if (dynamic_cast<const ob::PathLengthOptimizationObjective*>(opt.get()) != nullptr) {
+    top.setMotionCost(nullptr);
+  } else {
+    top.setMotionCost([opt = opt.get()](const ob::State* a, const ob::State* b) {
+      return opt->motionCost(a, b).value();
+    });
+  }
 }
 
 void QMP::Impl::reportLevels(const QMP& planner) const {
@@ -295,22 +376,18 @@ void QMP::Impl::reportLevels(const QMP& planner) const {
   }
 }
 
-ob::PlannerStatus QMP::Impl::solve(const ob::PlannerTerminationCondition& ptc, QMP& planner) {
-  planner.failureReason_.clear();
-  if (!initialised_ || queryCleared_ ||
-      !sameQuery(describeQuery(*planner.getProblemDefinition()))) {
-    const auto status = beginQuery(planner);
-    if (status != ob::PlannerStatus::UNKNOWN) return status;
-    activate(0, ptc);
-  }
-  if (levels_.back()->solved()) return ob::PlannerStatus::EXACT_SOLUTION;
-  if (onConnected(ptc, planner)) return ob::PlannerStatus::EXACT_SOLUTION;
-  while (!ptc) {
+bool QMP::Impl::grow(const ob::PlannerTerminationCondition& ptc, QMP& planner) {
+  Level& top = *levels_.back();
+  while (!ptc && !satisfied()) {
+    // The weight hurries the first path of the full robot (a solved
+    // level's shorter paths restart the restriction search above it);
+    // QMP* has no restriction search left after it, and weighs all alike.
+    const double weight = star_ && top.solved() ? 1.0 : settings_.solvedLevelWeight;
     Level* best = nullptr;
     double bestDensity = 0.0;
     for (std::size_t k = 0; k < active_; ++k) {
       double d = levels_[k]->density();
-      if (k + 1 < active_ && levels_[k]->solved()) d *= settings_.solvedLevelWeight;
+      if (k + 1 < active_ && levels_[k]->solved()) d *= weight;
       if (best == nullptr || d < bestDensity) {
         best = levels_[k].get();
         bestDensity = d;
@@ -319,16 +396,35 @@ ob::PlannerStatus QMP::Impl::solve(const ob::PlannerTerminationCondition& ptc, Q
     best->grow(ptc);
     const std::size_t k = best->index();
     // A solved lower level whose shortest path improved lifts it again.
-    if (k + 1 < active_ && best->growsSincePathUpdate() >= settings_.pathRefreshInterval &&
+    if (k + 1 < active_ && best->growsSincePathUpdate() >= refreshInterval(*best) &&
         best->updatePath() && !levels_[k + 1]->solved()) {
       levels_[k + 1]->onNewLowerPath(ptc);
     }
-    if (onConnected(ptc, planner)) {
-      reportLevels(planner);
-      return ob::PlannerStatus::EXACT_SOLUTION;
+    if (!top.solved()) {
+      if (onConnected(ptc, planner) && !star_) return true;
+    } else if (best == &top && top.growsSincePathUpdate() >= refreshInterval(top) &&
+               top.updatePath()) {
+      offerTopPath(planner);  // QMP*: a shorter path of the full robot
     }
   }
+  return top.solved() || haveBest_;
+}
+
+ob::PlannerStatus QMP::Impl::solve(const ob::PlannerTerminationCondition& ptc, QMP& planner) {
+  planner.failureReason_.clear();
+  if (!initialised_ || queryCleared_ ||
+      !sameQuery(describeQuery(*planner.getProblemDefinition()))) {
+    const auto status = beginQuery(planner);
+    if (status != ob::PlannerStatus::UNKNOWN) return status;
+    activate(0, ptc);
+  }
+  if (star_) useObjective(planner);
+  // QMP stops at its first path; QMP* grows on from where it stopped.
+  if (!star_ && levels_.back()->solved()) return ob::PlannerStatus::EXACT_SOLUTION;
+  if (onConnected(ptc, planner) && !star_) return ob::PlannerStatus::EXACT_SOLUTION;
+  const bool solved = grow(ptc, planner);
   reportLevels(planner);
+  if (solved) return ob::PlannerStatus::EXACT_SOLUTION;
   std::ostringstream why;
   why << "timeout: no path for the full robot within the time limit; reached "
       << levelName(active_ - 1) << " of " << levels_.size() << " (vertices per level:";
@@ -384,13 +480,14 @@ void QMP::Impl::exportData(ob::PlannerData& data) const {
 
 // --- QMP -------------------------------------------------------------------
 
-QMP::QMP(std::vector<ob::SpaceInformationPtr> levels, const std::string& name)
-    : ob::Planner(levels.empty() ? nullptr : levels.back(), name) {
+QMP::QMP(std::vector<ob::SpaceInformationPtr> levels, const std::string& name, bool starStrategy)
+    : ob::Planner(levels.empty() ? nullptr : levels.back(), name), starStrategy_(starStrategy) {
   if (levels.empty()) throw InputError("QMP needs at least one level");
   specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
   specs_.approximateSolutions = false;
-  specs_.optimizingPaths = false;
-  impl_ = std::make_unique<Impl>(std::move(levels), settings_);
+  specs_.optimizingPaths = starStrategy;
+  specs_.canReportIntermediateSolutions = starStrategy;
+  impl_ = std::make_unique<Impl>(std::move(levels), settings_, starStrategy);
 
   declareParams(params(), settings_);
 
@@ -401,6 +498,10 @@ QMP::QMP(std::vector<ob::SpaceInformationPtr> levels, const std::string& name)
                                [s] { return std::to_string(s->vertices.load()); });
     addPlannerProgressProperty(prefix + " edges INTEGER",
                                [s] { return std::to_string(s->edges.load()); });
+  }
+  if (starStrategy) {
+    // As OMPL's optimizing planners name it, for ompl::tools::Benchmark.
+    addPlannerProgressProperty("best cost REAL", [this] { return ompl::toString(bestCost()); });
   }
 }
 
@@ -445,6 +546,8 @@ void QMP::setPathCertifier(PathCertifier certifier) { impl_->certifier_ = std::m
 void QMP::setSeed(std::uint_fast32_t seed) { impl_->rng_.setLocalSeed(seed); }
 
 std::size_t QMP::levelCount() const { return impl_->spaces_.size(); }
+
+double QMP::bestCost() const { return impl_->bestCost_.load(std::memory_order_relaxed); }
 
 std::vector<LevelStats> QMP::levelStats() const {
   std::vector<LevelStats> out;

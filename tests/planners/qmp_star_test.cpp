@@ -1,10 +1,13 @@
 // QMP* (QMPstar): QMP with PRM*'s connections that keeps improving its
 // path until the termination condition; and QMP itself, unchanged by it.
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/objectives/StateCostIntegralObjective.h>
 #include <ompl/geometric/PathGeometric.h>
 
 #include "qmp/planners/qmp.h"
@@ -75,4 +78,222 @@ TEST_F(QMPStarTest, QmpWithoutTheStarStrategyPlansAsBeforeInBothModes) {
     EXPECT_NEAR(f.length, e.length, 1e-9);
     EXPECT_EQ(f.states, e.states);
   }
+}
+
+namespace {
+
+/// R1 < R2, a wall 0.48 <= y <= 0.52 with a gap at 0.2 < x < 0.3: from
+/// (0.1, 0.1) to (0.9, 0.9) the shortest path runs by the gap's corners
+/// (0.3, 0.48) and (0.3, 0.52).
+bool gapValid(const ob::State* s) {
+  return std::abs(coord(s, 1) - 0.5) > 0.02 || std::abs(coord(s, 0) - 0.25) < 0.05;
+}
+const double kGapOptimum = std::hypot(0.2, 0.38) + 0.04 + std::hypot(0.6, 0.38);
+
+std::vector<ob::SpaceInformationPtr> gapLevels() {
+  return {realLevel(1, [](const ob::State*) { return true; }), realLevel(2, gapValid)};
+}
+
+/// A QMP* run on the gap problem with `checks` termination checks: the
+/// best path's length (+inf if none) and the vertices of each level.
+struct StarRun {
+  double cost{std::numeric_limits<double>::infinity()};
+  std::vector<std::size_t> vertices;
+  ob::PlannerStatus status;
+};
+
+StarRun runGap(unsigned seed, unsigned checks, const std::string& mode = "default") {
+  auto levels = gapLevels();
+  qmp::planners::QMPstar planner(levels);
+  planner.setSeed(seed);
+  EXPECT_TRUE(planner.params().setParam("mode", mode));
+  certifyWith(planner, levels.back(), gapValid);
+  planner.setProblemDefinition(problem(levels.back(), {0.1, 0.1}, {0.9, 0.9}));
+  planner.setup();
+  StarRun run;
+  run.status = solveWithin(planner, checks);
+  for (const auto& s : planner.levelStats()) run.vertices.push_back(s.vertices);
+  const auto& pdef = planner.getProblemDefinition();
+  if (pdef->hasExactSolution()) {
+    const auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
+    expectValidPath(*path, levels.back(), gapValid);
+    run.cost = path->length();
+    EXPECT_NEAR(planner.bestCost(), run.cost, 1e-9);
+  }
+  return run;
+}
+
+}  // namespace
+
+TEST_F(QMPStarTest, IsQmpWithTheStarStrategyAsAnOptimizingPlanner) {
+  auto levels = gapLevels();
+  qmp::planners::QMPstar star(levels);
+  EXPECT_EQ(star.getName(), "QMPstar");
+  EXPECT_TRUE(star.starStrategy());
+  EXPECT_TRUE(star.getSpecs().optimizingPaths);
+  EXPECT_TRUE(star.getSpecs().canReportIntermediateSolutions);
+  EXPECT_EQ(star.getPlannerProgressProperties().count("best cost REAL"), 1u);
+  QMP plain(levels);
+  EXPECT_FALSE(plain.starStrategy());
+  EXPECT_FALSE(plain.getSpecs().optimizingPaths);
+  EXPECT_EQ(plain.getPlannerProgressProperties().count("best cost REAL"), 0u);
+  EXPECT_TRUE(std::isinf(star.bestCost()));
+}
+
+TEST_F(QMPStarTest, GrowsOnAfterItsFirstPathAndItsCostNeverRises) {
+  // A run with more termination checks repeats the shorter one and goes
+  // on: its best path is never longer, every level has grown, and over
+  // the whole budget the path approaches the optimum (these seeds: within
+  // 0.4 %, from first paths after 100 to 300 checks that are 16 to 36 %
+  // longer).
+  for (const std::string mode : {"default", "paper"}) {
+    for (unsigned seed : {1u, 2u, 3u}) {
+      SCOPED_TRACE(mode + " seed " + std::to_string(seed));
+      std::vector<StarRun> runs;
+      for (unsigned checks : {2000u, 8000u, 32000u, 128000u}) {
+        runs.push_back(runGap(seed, checks, mode));
+        ASSERT_EQ(runs.back().status, ob::PlannerStatus::EXACT_SOLUTION) << checks << " checks";
+        if (runs.size() < 2) continue;
+        const StarRun& before = runs[runs.size() - 2];
+        EXPECT_LE(runs.back().cost, before.cost + 1e-12) << checks << " checks";
+        for (std::size_t k = 0; k < before.vertices.size(); ++k)
+          EXPECT_GT(runs.back().vertices[k], before.vertices[k]) << "level " << k + 1;
+      }
+      EXPECT_LT(runs.back().cost, runs.front().cost);
+      EXPECT_LT(runs.back().cost, 1.01 * kGapOptimum);
+      // Not below it by more than the 1 mm re-check could let a path clip.
+      EXPECT_GT(runs.back().cost, kGapOptimum - 0.005);
+    }
+  }
+}
+
+namespace {
+
+/// QMP* on the gap problem with a counting termination condition.
+struct CountedGap {
+  std::vector<ob::SpaceInformationPtr> levels = gapLevels();
+  qmp::planners::QMPstar planner{levels};
+  ob::ProblemDefinitionPtr pdef = problem(levels.back(), {0.1, 0.1}, {0.9, 0.9});
+  unsigned checks{0};
+
+  explicit CountedGap(unsigned seed) {
+    planner.setSeed(seed);
+    certifyWith(planner, levels.back(), gapValid);
+  }
+  ob::PlannerStatus solve(unsigned budget) {
+    planner.setProblemDefinition(pdef);
+    planner.setup();
+    const unsigned until = checks + budget;
+    return planner.solve(ob::PlannerTerminationCondition([this, until] { return ++checks > until; }));
+  }
+  const og::PathGeometric& path() const {
+    return *pdef->getSolutionPath()->as<og::PathGeometric>();
+  }
+};
+
+}  // namespace
+
+TEST_F(QMPStarTest, ReportsEachCheaperPathToTheCallbackAndReturnsTheCheapest) {
+  for (unsigned seed : {1u, 2u, 3u}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    CountedGap run(seed);
+    std::vector<std::pair<unsigned, double>> reports;  // checks, cost
+    run.pdef->setIntermediateSolutionCallback(
+        [&](const ob::Planner* p, const std::vector<const ob::State*>& states, const ob::Cost c) {
+          EXPECT_EQ(p, &run.planner);
+          og::PathGeometric path(run.levels.back());
+          for (const ob::State* s : states) path.append(s);
+          EXPECT_NEAR(path.length(), c.value(), 1e-9);
+          reports.emplace_back(run.checks, c.value());
+        });
+    ASSERT_EQ(run.solve(32000), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_GE(reports.size(), 2u);
+    for (std::size_t i = 1; i < reports.size(); ++i)
+      EXPECT_LT(reports[i].second, reports[i - 1].second) << "report " << i;
+    EXPECT_LT(reports.front().first, 2000u) << "the first path";
+    // Every report is a solution; the best comes first.
+    EXPECT_EQ(run.pdef->getSolutionCount(), reports.size());
+    EXPECT_NEAR(run.path().length(), reports.back().second, 1e-9);
+    EXPECT_NEAR(run.planner.bestCost(), reports.back().second, 1e-9);
+    expectValidPath(run.path(), run.levels.back(), gapValid);
+  }
+}
+
+TEST_F(QMPStarTest, ASecondSolveGoesOnFromTheFirst) {
+  CountedGap run(4);
+  ASSERT_EQ(run.solve(2000), ob::PlannerStatus::EXACT_SOLUTION);
+  const double first = run.path().length();
+  const std::size_t vertices = run.planner.levelStats().back().vertices;
+  ASSERT_EQ(run.solve(30000), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_LT(run.path().length(), first);
+  EXPECT_GT(run.planner.levelStats().back().vertices, vertices);
+  // The same query: the first path is still among the solutions.
+  EXPECT_GE(run.pdef->getSolutionCount(), 2u);
+}
+
+TEST_F(QMPStarTest, StopsOnceTheBestPathMeetsTheObjectivesCostThreshold) {
+  CountedGap run(1);
+  auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(run.levels.back());
+  objective->setCostThreshold(ob::Cost(1.2));
+  run.pdef->setOptimizationObjective(objective);
+  ASSERT_EQ(run.solve(1000000), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_LT(run.path().length(), 1.2);
+  EXPECT_LT(run.checks, 100000u) << "it ran on after the threshold was met";
+  EXPECT_TRUE(run.pdef->hasOptimizedSolution());
+}
+
+namespace {
+
+/// Path length, and five times it in the band 0.52 < y < 0.8 left of
+/// x = 0.6, as a state cost integral of OMPL (trapezoids per motion).
+class BandCost : public ob::StateCostIntegralObjective {
+ public:
+  explicit BandCost(const ob::SpaceInformationPtr& si) : ob::StateCostIntegralObjective(si) {}
+  ob::Cost stateCost(const ob::State* s) const override {
+    const bool band = coord(s, 1) > 0.52 && coord(s, 1) < 0.8 && coord(s, 0) < 0.6;
+    return ob::Cost(band ? 5.0 : 1.0);
+  }
+};
+
+}  // namespace
+
+TEST_F(QMPStarTest, RanksPathsByAGivenObjective) {
+  // The shortest path crosses the band diagonally; under the band's cost
+  // the cheaper one goes right along its lower edge first. Same seed,
+  // same budget: the path planned for the objective costs less under it
+  // than the path planned for length.
+  double cost[2];
+  for (int withObjective = 0; withObjective < 2; ++withObjective) {
+    CountedGap run(2);
+    auto band = std::make_shared<BandCost>(run.levels.back());
+    if (withObjective == 1) run.pdef->setOptimizationObjective(band);
+    ASSERT_EQ(run.solve(64000), ob::PlannerStatus::EXACT_SOLUTION);
+    cost[withObjective] = run.path().cost(band).value();
+    if (withObjective == 1) EXPECT_NEAR(run.planner.bestCost(), cost[1], 1e-9);
+    expectValidPath(run.path(), run.levels.back(), gapValid);
+  }
+  EXPECT_LT(cost[1], 0.9 * cost[0]) << "objective " << cost[1] << ", length " << cost[0];
+}
+
+TEST_F(QMPStarTest, GrowsEveryLevelOfTheHypercubeAfterItsFirstPath) {
+  auto levels = hypercube(4);
+  qmp::planners::QMPstar planner(levels);
+  planner.setSeed(3);
+  const auto valid = [](const ob::State* s) { return hypercubeValid(s, 4); };
+  certifyWith(planner, levels.back(), valid);
+  auto pdef = problem(levels.back(), ones(4, 0.0), ones(4, 1.0));
+  planner.setProblemDefinition(pdef);
+  planner.setup();
+  ASSERT_EQ(solveWithin(planner, 5000), ob::PlannerStatus::EXACT_SOLUTION);
+  const double first = pdef->getSolutionPath()->length();
+  const auto before = planner.levelStats();
+  // The queue gives every level its turns by density: level 1 (R2), with
+  // few vertices but long edges, gets its first after about 250000.
+  ASSERT_EQ(solveWithin(planner, 300000), ob::PlannerStatus::EXACT_SOLUTION);
+  const auto after = planner.levelStats();
+  for (std::size_t k = 0; k < after.size(); ++k)
+    EXPECT_GT(after[k].vertices, before[k].vertices) << "level " << k + 1;
+  const auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
+  EXPECT_LT(path->length(), first);
+  expectValidPath(*path, levels.back(), valid);
 }

@@ -21,7 +21,12 @@ class GraphSearch {
  public:
   /// Runs Dijkstra on `graph` from `source` until the ends of all
   /// `targets` are settled (or the source's component is exhausted).
-  void run(const Roadmap& graph, const GraphPoint& source, const std::vector<GraphPoint>& targets);
+  /// `weights`, if given, are the edges' costs by EdgeId (non-negative, at
+  /// least edgeIdBound() of them) in place of their lengths; points on an
+  /// edge are then still placed by length, so give vertices as the source
+  /// and targets.
+  void run(const Roadmap& graph, const GraphPoint& source, const std::vector<GraphPoint>& targets,
+           const std::vector<double>* weights = nullptr);
   /// Same, to every vertex of the source's component.
   void runAll(const Roadmap& graph, const GraphPoint& source);
 
@@ -35,6 +40,7 @@ class GraphSearch {
 
  private:
   const Roadmap* graph_{nullptr};
+  const std::vector<double>* weights_{nullptr};
   GraphPoint source_;
   std::uint32_t generation_{0};
   std::vector<std::uint32_t> stamp_;

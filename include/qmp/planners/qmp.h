@@ -20,6 +20,16 @@
 ///
 /// Several queries: clearQuery() (or a new start or goal) keeps every
 /// level's roadmap; the next solve() adds the new start and goals to them.
+///
+/// QMPstar (QMP*, QMP with the star strategy, as OMPL's PRMstar is PRM with
+/// it) is asymptotically optimal in the spirit of PRM*: every level
+/// connects a new vertex to its k(n) = ceil(e (1 + 1/d) log n) nearest
+/// (n vertices, d the level's dimension), and solve() does not stop at the
+/// first path: all levels keep growing until the termination condition, or
+/// until the best path of the full robot meets the problem's optimization
+/// objective (path length if it has none, whose threshold no path meets).
+/// Each cheaper certified path is added to the problem definition and
+/// reported to its intermediate solution callback. See docs/design.md.
 #pragma once
 
 #include <functional>
@@ -117,9 +127,10 @@ struct LevelStats {
 class QMP : public ompl::base::Planner {
  public:
   /// @param levels M_1 ... M_K, coarse to fine; the last is the full robot.
+  /// @param starStrategy QMP* (see above); QMPstar sets it.
   /// @throws InputError if two consecutive levels are not a supported quotient.
   explicit QMP(std::vector<ompl::base::SpaceInformationPtr> levels,
-               const std::string& name = "QMP");
+               const std::string& name = "QMP", bool starStrategy = false);
   ~QMP() override;
 
   using ompl::base::Planner::solve;
@@ -143,6 +154,11 @@ class QMP : public ompl::base::Planner {
   void setSeed(std::uint_fast32_t seed);
 
   std::size_t levelCount() const;
+  /// Whether this is QMP*.
+  bool starStrategy() const { return starStrategy_; }
+  /// The cost of the best path returned in this query, under the
+  /// objective that solve() used; +infinity before the first.
+  double bestCost() const;
   std::vector<LevelStats> levelStats() const;
   /// Why the last solve() failed, empty if it succeeded.
   const std::string& failureReason() const { return failureReason_; }
@@ -150,8 +166,17 @@ class QMP : public ompl::base::Planner {
  private:
   class Impl;
   std::unique_ptr<Impl> impl_;
+  bool starStrategy_;
   QMPSettings settings_;
   std::string failureReason_;
+};
+
+/// QMP*: QMP with the star strategy, under its own name.
+class QMPstar : public QMP {
+ public:
+  explicit QMPstar(std::vector<ompl::base::SpaceInformationPtr> levels,
+                   const std::string& name = "QMPstar")
+      : QMP(std::move(levels), name, true) {}
 };
 
 }  // namespace qmp::planners

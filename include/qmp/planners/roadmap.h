@@ -57,6 +57,8 @@ class Roadmap {
 
   std::size_t vertexCount() const { return states_.size(); }
   std::size_t edgeCount() const { return liveEdges_; }
+  /// One past the largest EdgeId handed out (removed edges included).
+  std::size_t edgeIdBound() const { return edges_.size(); }
   /// L_k: the sum of all edge lengths.
   double totalLength() const { return totalLength_; }
 
