@@ -185,7 +185,8 @@ int main(int argc, char** argv) {
                        "limit (default: the log path with extension .svg; '' to skip)");
   benchCmd->add_flag("--simplify", bench.simplify, "Simplify solved paths before measuring");
   benchCmd->add_flag("--quiet", bench.quiet, "No progress on stderr");
-  benchCmd->add_option("--param", bench.params, "QMP parameter KEY=VALUE, repeatable");
+  benchCmd->add_option("--param", bench.params,
+                       "QMP parameter KEY=VALUE (qmp and qmpstar), repeatable");
   benchCmd->add_option("--planner-param", bench.plannerParams,
                        "Parameter of any planner, PLANNER:KEY=VALUE, repeatable");
   benchCmd->add_option("--shard", bench.shard,

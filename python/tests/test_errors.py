@@ -33,8 +33,8 @@ def test_an_unknown_builtin_planner_or_parameter_raises():
     with pytest.raises(qmp.InputError, match="builtin:nosuch"):
         qmp.load("builtin:nosuch")
     problem = qmp.load("builtin:hypercube-4")
-    with pytest.raises(qmp.InputError, match="rrtstar"):
-        qmp.plan(problem, planner="rrtstar")
+    with pytest.raises(qmp.InputError, match="rrtsharp"):
+        qmp.plan(problem, planner="rrtsharp")
     with pytest.raises(qmp.InputError, match="nosuch"):
         qmp.plan(problem, params={"nosuch": 1})
     with pytest.raises(qmp.InputError):

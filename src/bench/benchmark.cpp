@@ -144,7 +144,7 @@ std::map<std::string, std::string> paramsOf(const BenchOptions& options, const s
   std::map<std::string, std::string> params;
   const auto it = options.plannerParams.find(name);
   if (it != options.plannerParams.end()) params = it->second;
-  if (name == "qmp")
+  if (name == "qmp" || name == "qmpstar")
     for (const auto& [key, value] : options.qmpParams) params[key] = value;
   return params;
 }
@@ -200,8 +200,9 @@ RunRecord runOnce(const problem::Problem& problem, const std::string& plannerNam
     const problem::Certifier::Stop stop = [deadline] {
       return std::chrono::steady_clock::now() >= deadline;
     };
-    const problem::Certificate cert = path ? problem.certify(*path, stop)
-                                           : problem::Certificate{false, 0.0, 0, "no geometric path"};
+    const problem::Certificate cert =
+        path ? problem.certify(*path, stop)
+             : problem::Certificate{false, 0.0, 0, "no geometric path"};
     run[kCertifiedKey] = cert.valid ? "1" : "0";
     run[kResolutionKey] = std::to_string(cert.resolution);
     if (!cert.valid) {
@@ -210,7 +211,12 @@ RunRecord runOnce(const problem::Problem& problem, const std::string& plannerNam
     }
   });
 
-  ot::Benchmark::Request request(options.timeLimit, 4096.0, 1);
+  // A planner that improves its path until the time is up leaves a share
+  // of the limit to certification, as in `qmp plan`.
+  const double planningTime = problem::runsToTimeLimit(*planner)
+                                  ? problem::planningTime(options.timeLimit)
+                                  : options.timeLimit;
+  ot::Benchmark::Request request(planningTime, 4096.0, 1);
   request.displayProgress = false;    // it writes to std::cout
   request.saveConsoleOutput = false;  // it writes a file into the working directory
   request.simplify = options.simplify;

@@ -352,8 +352,7 @@ std::pair<VertexId, bool> Level::step(VertexId prev, const ob::State* target, Gr
   }
   ++stats_.rejectedEdges;
   // Algorithm 2: the edge grows up to the last valid configuration.
-  if (partial && lv.second > kTiny &&
-      si_->distance(graph_.state(prev), lastValid_.get()) > kTiny) {
+  if (partial && lv.second > kTiny && si_->distance(graph_.state(prev), lastValid_.get()) > kTiny) {
     return {extend(prev, lastValid_.get(), between(prevAnchor, targetAnchor, lv.second)), false};
   }
   return {prev, false};

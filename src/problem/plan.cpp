@@ -12,6 +12,7 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/prm/PRM.h>
 #include <ompl/geometric/planners/quotientspace/QRRT.h>
 #include <ompl/util/RandomNumbers.h>
 #include <ompl/util/Time.h>
@@ -58,7 +59,7 @@ class Deadline {
  public:
   Deadline(double seconds, std::function<bool()> cancel, Clock::time_point origin = Clock::now())
       : end_(origin + std::chrono::duration_cast<Clock::duration>(
-                                std::chrono::duration<double>(std::min(seconds, kMaxTimeLimit)))),
+                          std::chrono::duration<double>(std::min(seconds, kMaxTimeLimit)))),
         cancel_(std::move(cancel)) {}
   bool reached() const { return Clock::now() >= end_ || (cancel_ && cancel_()); }
   Certifier::Stop stop() const {
@@ -114,6 +115,13 @@ std::vector<LevelStatistics> levelSizes(const ob::PlannerPtr& planner, const Pro
       sizes.push_back(
           {k < problem.levels.size() ? problem.levels[k].name : "level " + std::to_string(k + 1),
            stats[k].vertices, stats[k].edges});
+    return sizes;
+  }
+  // PRM and PRM* count their roadmap; copying it into PlannerData takes
+  // long once it is large.
+  if (auto prm = std::dynamic_pointer_cast<og::PRM>(planner)) {
+    sizes.push_back({problem.levels.back().name, static_cast<std::size_t>(prm->milestoneCount()),
+                     static_cast<std::size_t>(prm->edgeCount())});
     return sizes;
   }
   if (auto qrrt = std::dynamic_pointer_cast<og::QRRT>(planner)) {
@@ -303,7 +311,8 @@ namespace detail {
 PlanResult planWith(const Problem& problem, const PlanRequest& request, ob::PlannerPtr& planner,
                     const std::function<bool()>& cancel) {
   const Settings settings = resolve(request, problem);
-  const Deadline deadline(settings.timeLimit, cancel, request.startedAt.value_or(Clock::now()));
+  const Clock::time_point origin = request.startedAt.value_or(Clock::now());
+  const Deadline deadline(settings.timeLimit, cancel, origin);
   PlanResult out;
   out.planner = settings.planner;
   out.timeLimit = settings.timeLimit;
@@ -323,10 +332,15 @@ PlanResult planWith(const Problem& problem, const PlanRequest& request, ob::Plan
   og::SimpleSetup setup(problem.full());
   setup.setStartAndGoalStates(problem.startState(), problem.goalState());
   setup.setPlanner(planner);
+  // A planner that improves its path until the time is up leaves a share
+  // of the limit to certify (and simplify) the path it ends with.
+  const Deadline planning = runsToTimeLimit(*planner)
+                                ? Deadline(planningTime(settings.timeLimit), cancel, origin)
+                                : deadline;
   ob::PlannerStatus status;
   try {
     detail::PeriodicReporter reporter(progressReporter(request, settings.planner, planner));
-    status = setup.solve(deadline.ptc());
+    status = setup.solve(planning.ptc());
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
@@ -335,13 +349,15 @@ PlanResult planWith(const Problem& problem, const PlanRequest& request, ob::Plan
     return out;
   }
   out.time = setup.getLastPlanComputationTime();
-  out.levels = levelSizes(planner, problem);
   out.status = describeStatus(status);
 
+  // The path first: the roadmap's size is a report, outside the time limit.
   if (status == ob::PlannerStatus::EXACT_SOLUTION && setup.haveExactSolutionPath()) {
     finishPath(problem, settings, request.simplify, deadline, setup.getSolutionPath(), out);
+    out.levels = levelSizes(planner, problem);
     return out;
   }
+  out.levels = levelSizes(planner, problem);
   out.reason = failureReason(planner, status, settings.timeLimit);
   if (out.status == "solved") out.status = "failed";  // EXACT_SOLUTION without a path
   return out;

@@ -16,8 +16,10 @@
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
 #include <ompl/geometric/planners/prm/LazyPRM.h>
 #include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
 #include <ompl/geometric/planners/quotientspace/QRRT.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Exception.h>
 
 #include "qmp/error.h"
@@ -163,8 +165,9 @@ void applyParams(ob::Planner& planner, const std::string& name,
 ob::PlannerPtr makeBare(const std::string& name, const Problem& problem,
                         const PlannerOptions& options) {
   const ob::SpaceInformationPtr& full = problem.full();
-  if (name == "qmp") {
-    auto qmp = std::make_shared<qmp::planners::QMP>(problem.levelSpaces());
+  if (name == "qmp" || name == "qmpstar") {
+    auto qmp = name == "qmp" ? std::make_shared<qmp::planners::QMP>(problem.levelSpaces())
+                             : std::make_shared<qmp::planners::QMPstar>(problem.levelSpaces());
     qmp::planners::QMPSettings settings = qmp->settings();
     settings.epsilon = problem.epsilon;
     qmp->setSettings(settings);
@@ -180,6 +183,8 @@ ob::PlannerPtr makeBare(const std::string& name, const Problem& problem,
     return qmp;
   }
   if (name == "prm") return std::make_shared<og::PRM>(full);
+  if (name == "prmstar") return std::make_shared<og::PRMstar>(full);
+  if (name == "rrtstar") return std::make_shared<og::RRTstar>(full);
   if (name == "lazyprm") return std::make_shared<og::LazyPRM>(full);
   if (name == "rrtconnect") return std::make_shared<og::RRTConnect>(full);
   if (name == "est") return std::make_shared<og::EST>(full);
@@ -204,7 +209,19 @@ ob::PlannerPtr makeBare(const std::string& name, const Problem& problem,
 }  // namespace
 
 std::vector<std::string> plannerNames() {
-  return {"qmp", "prm", "lazyprm", "rrtconnect", "est", "kpiece", "qrrt"};
+  return {"qmp",    "prm",  "lazyprm", "rrtconnect", "est",
+          "kpiece", "qrrt", "qmpstar", "prmstar",    "rrtstar"};
+}
+
+double planningTime(double limit) {
+  return limit - std::min(0.5 * limit, std::max(0.1 * limit, 0.2));
+}
+
+bool runsToTimeLimit(const ob::Planner& planner) {
+  if (const auto* qmp = dynamic_cast<const qmp::planners::QMP*>(&planner))
+    return qmp->starStrategy();
+  return dynamic_cast<const og::PRMstar*>(&planner) != nullptr ||
+         dynamic_cast<const og::RRTstar*>(&planner) != nullptr;
 }
 
 void ensureDefaultProjection(const ob::StateSpacePtr& space) {

@@ -54,7 +54,8 @@ void checkSize(const Problem& problem, const Query& query) {
 /// amounts to, and avoids solving again after clear() (QRRT of OMPL 1.5.2
 /// crashes on it).
 bool keepsRoadmaps(const std::string& planner) {
-  return planner == "qmp" || planner == "prm" || planner == "lazyprm";
+  return planner == "qmp" || planner == "prm" || planner == "lazyprm" || planner == "qmpstar" ||
+         planner == "prmstar";
 }
 
 }  // namespace

@@ -211,9 +211,10 @@ StateSpec readState(const CfgReader& r, const Section& s, const std::string& pre
 const char* qmpPlannerName(std::string name) {
   if (name.rfind("geometric_", 0) == 0) name = name.substr(10);
   static const std::map<std::string, const char*> names{
-      {"prm", "prm"},   {"lazyprm", "lazyprm"}, {"rrtconnect", "rrtconnect"},
-      {"est", "est"},   {"kpiece", "kpiece"},   {"kpiece1", "kpiece"},
-      {"qrrt", "qrrt"}, {"qmp", "qmp"}};
+      {"prm", "prm"},         {"lazyprm", "lazyprm"}, {"rrtconnect", "rrtconnect"},
+      {"est", "est"},         {"kpiece", "kpiece"},   {"kpiece1", "kpiece"},
+      {"qrrt", "qrrt"},       {"qmp", "qmp"},         {"prmstar", "prmstar"},
+      {"rrtstar", "rrtstar"}, {"qmpstar", "qmpstar"}};
   auto it = names.find(name);
   return it == names.end() ? nullptr : it->second;
 }

@@ -118,6 +118,21 @@ TEST_F(BenchmarkTest, CountsARunWhosePathFailsCertificationAsUnsolved) {
   EXPECT_DOUBLE_EQ(s.times[0], options.timeLimit);
 }
 
+TEST_F(BenchmarkTest, AnOptimizingPlannerLeavesAShareOfTheLimitToCertification) {
+  // QMP* improves its path until the planning time is up (1.8 s of 2 s),
+  // so that the certification of the path it ends with fits in.
+  const qmp::problem::Problem problem = qmp::problem::makeBuiltin("builtin:hypercube-4");
+  qb::BenchOptions options = twoPlanners(1, 2.0);
+  options.planners = {"qmpstar"};
+  const qb::BenchResult result = qb::runBenchmark(problem, options);
+  ASSERT_EQ(result.planners.size(), 1u);
+  const qb::PlannerSummary& s = result.planners[0];
+  EXPECT_EQ(s.solved, 1u);
+  EXPECT_EQ(s.uncertified, 0u);
+  for (const std::string& note : s.notes) ADD_FAILURE() << note;
+  for (const double t : s.times) EXPECT_LT(t, options.timeLimit);
+}
+
 // The builtin problems set up their certifier's SpaceInformation on the full
 // level's space after the level's own, and StateSpace::setup() replaces the
 // space's projections: the level's copied "projection.cellsize.*" parameters

@@ -42,10 +42,31 @@ bool solves(const qp::Problem& problem, const ob::PlannerPtr& planner, double se
 
 }  // namespace
 
-TEST(PlannerFactory, NamesTheSevenPlannersQmpFirst) {
-  const std::vector<std::string> expected{"qmp", "prm",    "lazyprm", "rrtconnect",
-                                          "est", "kpiece", "qrrt"};
+TEST(PlannerFactory, NamesTheTenPlannersQmpFirstAndTheOptimizingOnesLast) {
+  const std::vector<std::string> expected{"qmp",    "prm",  "lazyprm", "rrtconnect", "est",
+                                          "kpiece", "qrrt", "qmpstar", "prmstar",    "rrtstar"};
   EXPECT_EQ(qp::plannerNames(), expected);
+}
+
+TEST(PlannerFactory, TheOptimizingPlannersAreTheOnesThatRunToTheTimeLimit) {
+  const qp::Problem problem = qp::makeBuiltin("builtin:hypercube-4");
+  for (const std::string& name : qp::plannerNames()) {
+    const ob::PlannerPtr planner = qp::makePlanner(name, problem);
+    const bool optimizing = name == "qmpstar" || name == "prmstar" || name == "rrtstar";
+    EXPECT_EQ(qp::runsToTimeLimit(*planner), optimizing) << name;
+    if (optimizing) {
+      EXPECT_TRUE(planner->getSpecs().optimizingPaths) << name;
+    }
+  }
+  const ob::PlannerPtr star = qp::makePlanner("qmpstar", problem);
+  EXPECT_EQ(star->getName(), "QMPstar");
+  ASSERT_TRUE(std::dynamic_pointer_cast<qmp::planners::QMPstar>(star));
+  // QMP* takes QMP's parameters, the problem's epsilon included.
+  EXPECT_DOUBLE_EQ(star->as<qmp::planners::QMP>()->settings().epsilon, problem.epsilon);
+  qp::PlannerOptions paper;
+  paper.params = {{"mode", "paper"}};
+  const ob::PlannerPtr paperStar = qp::makePlanner("qmpstar", problem, paper);
+  EXPECT_TRUE(paperStar->as<qmp::planners::QMP>()->settings().isPaper());
 }
 
 TEST(PlannerFactory, MakesEveryOmplPlannerOnTheFullLevelsSpaceInformation) {
@@ -57,10 +78,17 @@ TEST(PlannerFactory, MakesEveryOmplPlannerOnTheFullLevelsSpaceInformation) {
   }
 }
 
+TEST(PlannerFactory, AnOptimizingPlannerPlansForAllButATenthOfTheLimitAndAtLeast02s) {
+  EXPECT_DOUBLE_EQ(qp::planningTime(20.0), 18.0);
+  EXPECT_DOUBLE_EQ(qp::planningTime(2.0), 1.8);
+  EXPECT_DOUBLE_EQ(qp::planningTime(1.0), 0.8);
+  EXPECT_DOUBLE_EQ(qp::planningTime(0.2), 0.1);
+}
+
 TEST(PlannerFactory, RejectsAnUnknownPlannerListingTheKnownOnes) {
   const qp::Problem problem = qp::makeBuiltin("builtin:hypercube-4");
-  const std::string msg = messageOf([&] { qp::makePlanner("rrtstar", problem); });
-  EXPECT_NE(msg.find("'rrtstar'"), std::string::npos) << msg;
+  const std::string msg = messageOf([&] { qp::makePlanner("rrtsharp", problem); });
+  EXPECT_NE(msg.find("'rrtsharp'"), std::string::npos) << msg;
   EXPECT_NE(msg.find("rrtconnect"), std::string::npos) << msg;
 }
 

@@ -85,9 +85,9 @@ TEST_F(Cli, HelpExitsWith0AndListsThePlanners) {
 }
 
 TEST_F(Cli, AnUnknownPlannerExitsWith2AndNamesIt) {
-  const CliRun r = qmp("plan builtin:hypercube-4 --planner rrtstar --quiet");
+  const CliRun r = qmp("plan builtin:hypercube-4 --planner rrtsharp --quiet");
   EXPECT_EQ(r.exitCode, 2);
-  EXPECT_NE(r.err.find("'rrtstar'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("'rrtsharp'"), std::string::npos) << r.err;
   EXPECT_TRUE(isOneLine(r.err)) << r.err;
 }
 

@@ -184,7 +184,8 @@ struct CountedGap {
     planner.setProblemDefinition(pdef);
     planner.setup();
     const unsigned until = checks + budget;
-    return planner.solve(ob::PlannerTerminationCondition([this, until] { return ++checks > until; }));
+    return planner.solve(
+        ob::PlannerTerminationCondition([this, until] { return ++checks > until; }));
   }
   const og::PathGeometric& path() const {
     return *pdef->getSolutionPath()->as<og::PathGeometric>();

@@ -9,6 +9,7 @@
 #include "qmp/error.h"
 #include "qmp/problem/load.h"
 #include "qmp/problem/plan.h"
+#include "qmp/problem/planner_factory.h"
 
 namespace qp = qmp::problem;
 
@@ -182,4 +183,32 @@ TEST(Plan, ASimplificationStoppedByTheTimeLimitReportsTheRawPath) {
   EXPECT_FALSE(result.simplified);
   EXPECT_NE(result.simplifyNote.find("time limit"), std::string::npos) << result.simplifyNote;
   EXPECT_EQ(result.path, result.rawPath);
+}
+
+TEST(Plan, AnOptimizingPlannerLeavesPartOfTheLimitAndItsPathIsCertified) {
+  // QMP*, PRM* and RRT* plan until their termination condition; without
+  // the time left to it, the certification would start at the limit and
+  // stop at once. Whether OMPL's planners solve the corridor in 1.8 s is
+  // not what is checked; a path they return must be certified. (A process
+  // stalled for longer than the 0.2 s left, on a loaded machine, fails it.)
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const qp::Problem problem = qp::load("builtin:hypercube-4");
+  for (const std::string name : {"qmpstar", "prmstar", "rrtstar"}) {
+    SCOPED_TRACE(name);
+    qp::PlanRequest request;
+    request.planner = name;
+    request.timeLimit = 2.0;
+    request.seed = 3;
+    const qp::PlanResult result = qp::plan(problem, request);
+    EXPECT_NE(result.status, "uncertified")
+        << result.reason << " (planned " << result.time << " s)";
+    EXPECT_LT(result.time, 2.0);
+    if (name == "qmpstar") {
+      ASSERT_TRUE(result.solved()) << result.status << ": " << result.reason;
+      EXPECT_GE(result.time, 0.9 * qp::planningTime(2.0)) << "it stopped early";
+    }
+    if (!result.solved()) continue;
+    expectNear(result.path.front(), problem.start);
+    expectNear(result.path.back(), problem.goal);
+  }
 }

@@ -184,7 +184,8 @@ TEST(Queries, EveryPlannerRunsTwoQueriesOnePlannerOrNot) {
     const std::vector<qp::PlanResult> results = qp::planQueries(problem, queries, request);
     ASSERT_EQ(results.size(), 2u);
     const bool kept = results[0].plannerObject == results[1].plannerObject;
-    EXPECT_EQ(kept, name == "qmp" || name == "prm" || name == "lazyprm");
+    EXPECT_EQ(kept, name == "qmp" || name == "prm" || name == "lazyprm" || name == "qmpstar" ||
+                        name == "prmstar");
     for (std::size_t i = 0; i < 2; ++i) {
       EXPECT_NE(results[i].status, "error") << results[i].reason;
       if (!results[i].solved()) continue;

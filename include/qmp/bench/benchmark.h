@@ -67,8 +67,8 @@ struct BenchOptions {
   std::string jsonPath;                          ///< JSON summary; empty: not written
   bool quiet{false};                             ///< true: `progress` is not called
   bool simplify{false};                          ///< simplify solved paths (OMPL's simplifier)
-  std::map<std::string, std::string> qmpParams;  ///< ParamSet overrides for qmp
-  /// ParamSet overrides per planner name (qmpParams adds to "qmp").
+  std::map<std::string, std::string> qmpParams;  ///< ParamSet overrides for qmp and qmpstar
+  /// ParamSet overrides per planner name (qmpParams adds to "qmp" and "qmpstar").
   std::map<std::string, std::map<std::string, std::string>> plannerParams;
   std::function<void(const BenchProgress&)> progress;
 };

@@ -129,8 +129,8 @@ class QMP : public ompl::base::Planner {
   /// @param levels M_1 ... M_K, coarse to fine; the last is the full robot.
   /// @param starStrategy QMP* (see above); QMPstar sets it.
   /// @throws InputError if two consecutive levels are not a supported quotient.
-  explicit QMP(std::vector<ompl::base::SpaceInformationPtr> levels,
-               const std::string& name = "QMP", bool starStrategy = false);
+  explicit QMP(std::vector<ompl::base::SpaceInformationPtr> levels, const std::string& name = "QMP",
+               bool starStrategy = false);
   ~QMP() override;
 
   using ompl::base::Planner::solve;

@@ -2,7 +2,7 @@
 /// @brief Makes a planner by its command-line name for a wired Problem.
 ///
 /// The one place where a planner is chosen by a string, so that the CLI and
-/// the benchmarks agree on the names. QMP and QRRT plan on the problem's
+/// the benchmarks agree on the names. QMP, QMP* and QRRT plan on the problem's
 /// levels M_1 ... M_K; every other planner plans on the full robot's
 /// SpaceInformation (problem.full()), the same object as QMP's last level,
 /// so all planners share one validity checker and one motion validator.
@@ -29,8 +29,20 @@ struct PlannerOptions {
   std::map<std::string, std::string> params;
 };
 
-/// qmp, prm, lazyprm, rrtconnect, est, kpiece, qrrt.
+/// qmp, prm, lazyprm, rrtconnect, est, kpiece, qrrt, then the optimizing
+/// ones: qmpstar (QMP*), prmstar (OMPL's PRM*), rrtstar (OMPL's RRT*).
 std::vector<std::string> plannerNames();
+
+/// Whether `planner` plans until its termination condition rather than to
+/// its first path (QMP*, PRM*, RRT*: with the default objective, whose
+/// threshold no path meets, they improve their path until the time is up).
+bool runsToTimeLimit(const ompl::base::Planner& planner);
+
+/// How long such a planner plans within a query's time limit of `limit`
+/// seconds, in qmp plan and in qmp bench: the rest, a tenth of the limit but
+/// at least 0.2 s (and at most half the limit), is left for the overshoot of
+/// its last step and the certification (and simplification) of its path.
+double planningTime(double limit);
 
 /// @throws InputError for an unknown planner name, an unknown parameter or
 /// a value the parameter rejects (the message lists the known ones), or
