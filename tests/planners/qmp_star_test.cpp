@@ -270,7 +270,9 @@ TEST_F(QMPStarTest, RanksPathsByAGivenObjective) {
     if (withObjective == 1) run.pdef->setOptimizationObjective(band);
     ASSERT_EQ(run.solve(64000), ob::PlannerStatus::EXACT_SOLUTION);
     cost[withObjective] = run.path().cost(band).value();
-    if (withObjective == 1) EXPECT_NEAR(run.planner.bestCost(), cost[1], 1e-9);
+    if (withObjective == 1) {
+      EXPECT_NEAR(run.planner.bestCost(), cost[1], 1e-9);
+    }
     expectValidPath(run.path(), run.levels.back(), gapValid);
   }
   EXPECT_LT(cost[1], 0.9 * cost[0]) << "objective " << cost[1] << ", length " << cost[0];
