@@ -15,7 +15,8 @@ rest (qmp bench); a path that fails certification counts as unsolved. The
 cost is the length of the planner's own path (no simplification).
 
 Writes, into --out (default benchmarks/results/optimal/):
-  runs.csv   one line per run: problem, planner, limit, run, seed, solved, cost
+  runs.csv   one line per run: problem, planner, limit, run, seed, solved, cost,
+             time (what the planner used), note (why a path was not certified)
   table.md   per problem, planner and limit: solved count, and the minimum,
              first quartile, median, third quartile and maximum cost of the
              solved runs
@@ -61,7 +62,7 @@ def run_one(args, problem, planner, limit, run, tmp):
     p = summary["planners"][0]
     solved = bool(p["solved_flags"][0])
     cost = p["lengths"][0] if solved else None
-    return p["seeds"][0], solved, cost
+    return p["seeds"][0], solved, cost, p["times"][0], "; ".join(p["notes"])
 
 
 def table(rows, problems, planners, limits):
@@ -116,18 +117,23 @@ def main():
             for limit in limits:
                 for run in range(args.runs):
                     for planner in planners:
-                        seed, solved, cost = run_one(args, problem, planner, limit, run, tmp)
+                        seed, solved, cost, seconds, note = run_one(args, problem, planner,
+                                                                    limit, run, tmp)
                         rows.append({"problem": problem, "planner": planner, "limit": limit,
-                                     "run": run, "seed": seed, "solved": solved, "cost": cost})
-                        print("%s %s %gs run %d: %s" % (problem, planner, limit, run,
-                                                         "%.3f" % cost if solved else "unsolved"),
+                                     "run": run, "seed": seed, "solved": solved, "cost": cost,
+                                     "time": seconds, "note": note})
+                        print("%s %s %gs run %d: %s %s" % (
+                            problem, planner, limit, run,
+                            "%.3f" % cost if solved else "unsolved", note),
                               file=sys.stderr, flush=True)
     with open(os.path.join(args.out, "runs.csv"), "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["problem", "planner", "limit", "run", "seed", "solved", "cost"])
+        w.writerow(["problem", "planner", "limit", "run", "seed", "solved", "cost", "time",
+                    "note"])
         for r in rows:
             w.writerow([r["problem"], r["planner"], r["limit"], r["run"], r["seed"],
-                        int(r["solved"]), "" if r["cost"] is None else "%.6f" % r["cost"]])
+                        int(r["solved"]), "" if r["cost"] is None else "%.6f" % r["cost"],
+                        "%.3f" % r["time"], r["note"]])
     text = table(rows, problems, planners, limits)
     with open(os.path.join(args.out, "table.md"), "w") as f:
         f.write(text + "\n")
