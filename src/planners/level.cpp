@@ -17,7 +17,7 @@ constexpr double kTiny = 1e-12;
 }  // namespace
 
 Level::Level(std::size_t index, ob::SpaceInformationPtr si, Level* lower,
-             const QMPSettings& settings, ompl::RNG& rng, AtomicStats& progress, bool optimal)
+             const QMPSettings& settings, ompl::RNG& rng, AtomicStats& progress)
     : index_(index),
       si_(std::move(si)),
       quotient_(si_->getStateSpace(), lower ? lower->si_->getStateSpace() : nullptr),
@@ -25,7 +25,6 @@ Level::Level(std::size_t index, ob::SpaceInformationPtr si, Level* lower,
       settings_(settings),
       rng_(rng),
       progress_(progress),
-      optimal_(optimal),
       graph_(si_->getStateSpace()),
       nn_(std::make_shared<ompl::NearestNeighborsGNATNoThreadSafety<VertexId>>()),
       qRand_(si_->getStateSpace()),

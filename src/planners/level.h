@@ -33,11 +33,8 @@ class Level {
   /// The cost of a straight motion, for a path cost other than length.
   using MotionCost = std::function<double(const ompl::base::State*, const ompl::base::State*)>;
 
-  /// `optimal`: the star strategy of QMP* (PRM*'s k(n) neighbours, no
-  /// partial edges from a sample's connections, no restriction search once
-  /// solved).
   Level(std::size_t index, ompl::base::SpaceInformationPtr si, Level* lower,
-        const QMPSettings& settings, ompl::RNG& rng, AtomicStats& progress, bool optimal = false);
+        const QMPSettings& settings, ompl::RNG& rng, AtomicStats& progress);
 
   /// Starts a query: adds the start and the goals (the projections of the
   /// full robot's) as vertices. On a roadmap kept from an earlier query
@@ -76,6 +73,10 @@ class Level {
 
   bool solved() const { return solved_; }
   void setSolved(bool s) { solved_ = s; }
+  /// The star strategy of QMP*, from the full robot's first path on:
+  /// PRM*'s k(n) neighbours, straight edges that are whole motions or
+  /// nothing, no restriction search once solved.
+  void setOptimal(bool optimal) { optimal_ = optimal; }
   const std::vector<VertexId>& path() const { return pathVertices_; }
   VertexId start() const { return start_; }
   const std::vector<VertexId>& goals() const { return goals_; }
@@ -98,7 +99,7 @@ class Level {
   const QMPSettings& settings_;
   ompl::RNG& rng_;
   AtomicStats& progress_;
-  bool optimal_;
+  bool optimal_{false};
   MotionCost motionCost_;
   std::vector<double> edgeCosts_;  // by EdgeId, under motionCost_, filled as edges come
 

@@ -39,7 +39,7 @@ class QMP::Impl {
     for (std::size_t k = 0; k < spaces_.size(); ++k) {
       Level* lower = k == 0 ? nullptr : levels_.back().get();
       levels_.push_back(
-          std::make_unique<Level>(k, spaces_[k], lower, settings_, rng_, *progress_[k], star_));
+          std::make_unique<Level>(k, spaces_[k], lower, settings_, rng_, *progress_[k]));
       progress_[k]->vertices = 0;
       progress_[k]->edges = 0;
     }
@@ -53,9 +53,18 @@ class QMP::Impl {
     forgetBest();
   }
 
+  /// QMP* plans as QMP until the full robot's first certified path, then
+  /// with the star strategy on every level (docs/design.md).
+  void setBest(const ob::Cost& cost) {
+    best_ = cost;
+    haveBest_ = true;
+    bestCost_.store(cost.value(), std::memory_order_relaxed);
+    for (auto& level : levels_) level->setOptimal(true);
+  }
   void forgetBest() {
     haveBest_ = false;
     bestCost_.store(std::numeric_limits<double>::infinity(), std::memory_order_relaxed);
+    for (auto& level : levels_) level->setOptimal(false);
   }
 
   ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc, QMP& planner);
@@ -113,11 +122,11 @@ class QMP::Impl {
   /// level's path costs under it.
   void useObjective(QMP& planner);
   /// Growths of a solved level between updates of its path: path_refresh,
-  /// and in QMP* at least n/16 for n vertices, so that the searches (over
+  /// and in QMP* after its first path at least n/16 for n vertices, so that the searches (over
   /// about n k(n) edges each) cost about as much as the growths between.
   std::size_t refreshInterval(const Level& level) const {
     const std::size_t every = settings_.pathRefreshInterval;
-    return star_ ? std::max(every, level.graph().vertexCount() / 16) : every;
+    return star_ && haveBest_ ? std::max(every, level.graph().vertexCount() / 16) : every;
   }
   /// QMP*: whether the best path meets the objective's threshold.
   bool satisfied() const { return star_ && haveBest_ && opt_->isSatisfied(best_); }
@@ -326,9 +335,7 @@ bool QMP::Impl::offerTopPath(QMP& planner) {
   }
   const ob::Cost cost = path->cost(opt_);
   if (haveBest_ && !opt_->isCostBetterThan(cost, best_)) return true;
-  best_ = cost;
-  haveBest_ = true;
-  bestCost_.store(cost.value(), std::memory_order_relaxed);
+  setBest(cost);
   ob::PlannerSolution solution(path);
   solution.setPlannerName(planner.getName());
   solution.setOptimized(opt_, cost, opt_->isSatisfied(cost));
@@ -382,7 +389,7 @@ bool QMP::Impl::grow(const ob::PlannerTerminationCondition& ptc, QMP& planner) {
     // The weight hurries the first path of the full robot (a solved
     // level's shorter paths restart the restriction search above it);
     // QMP* has no restriction search left after it, and weighs all alike.
-    const double weight = star_ && top.solved() ? 1.0 : settings_.solvedLevelWeight;
+    const double weight = star_ && haveBest_ ? 1.0 : settings_.solvedLevelWeight;
     Level* best = nullptr;
     double bestDensity = 0.0;
     for (std::size_t k = 0; k < active_; ++k) {
