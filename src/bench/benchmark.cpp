@@ -151,7 +151,7 @@ std::map<std::string, std::string> paramsOf(const BenchOptions& options, const s
   std::map<std::string, std::string> params;
   const auto it = options.plannerParams.find(name);
   if (it != options.plannerParams.end()) params = it->second;
-  if (name == "qmp")
+  if (name == "qmp" || name == "qmpstar")
     for (const auto& [key, value] : options.qmpParams) params[key] = value;
   return params;
 }
@@ -243,7 +243,12 @@ RunRecord runOnce(const problem::Problem& problem, const std::string& plannerNam
     recordCertification(problem, timeLimit, *p, run);
   });
 
-  ot::Benchmark::Request request(options.timeLimit, 4096.0, 1);
+  // A planner that improves its path until the time is up leaves a share
+  // of the limit to certification, as in `qmp plan`.
+  const double planningTime = problem::runsToTimeLimit(*planner)
+                                  ? problem::planningTime(options.timeLimit)
+                                  : options.timeLimit;
+  ot::Benchmark::Request request(planningTime, 4096.0, 1);
   request.displayProgress = false;    // it writes to std::cout
   request.saveConsoleOutput = false;  // it writes a file into the working directory
   request.simplify = options.simplify;
