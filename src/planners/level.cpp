@@ -97,7 +97,16 @@ double Level::density() const {
               std::max(lower_->graph_.totalLength(), kTiny));
 }
 
-void Level::addToNN(VertexId v) { nn_->add(v); }
+// Vertices reach the nearest-neighbour structure only when a query needs
+// them: a level solved by lifting its lower path never queries it, and
+// inserting the same vertices in the same order later builds the same
+// structure, so the queries' answers do not change.
+void Level::addToNN(VertexId v) { pendingNN_.push_back(v); }
+
+void Level::flushNN() {
+  for (VertexId v : pendingNN_) nn_->add(v);
+  pendingNN_.clear();
+}
 
 void Level::publish() {
   progress_.vertices.store(graph_.vertexCount(), std::memory_order_relaxed);
@@ -275,6 +284,7 @@ void Level::connectNew(VertexId v, const ob::PlannerTerminationCondition& ptc) {
 
 void Level::neighbours(VertexId v) {
   ranked_.clear();
+  flushNN();
   if (nn_->size() == 0) return;
   const unsigned R = settings_.nearestNeighbors;
   const bool graphMetric = lower_ != nullptr && settings_.metric == Metric::Graph;
@@ -315,30 +325,35 @@ void Level::neighbours(VertexId v) {
   ranked_.resize(keep);
 }
 
-VertexId Level::extend(VertexId prev, const ob::State* state, GraphPoint anchor) {
+VertexId Level::extend(VertexId prev, const ob::State* state, GraphPoint anchor, double length) {
+  if (length < 0.0) length = si_->distance(graph_.state(prev), state);
   const VertexId v = graph_.addVertex(state, anchor);
   addToNN(v);
-  graph_.addEdge(prev, v, si_->distance(graph_.state(prev), state));
+  graph_.addEdge(prev, v, length);
   return v;
 }
 
 std::pair<VertexId, bool> Level::step(VertexId prev, const ob::State* target, GraphPoint prevAnchor,
-                                      GraphPoint targetAnchor, VertexId existing) {
+                                      GraphPoint targetAnchor, VertexId existing, double distance) {
   std::pair<ob::State*, double> lv{lastValid_.get(), 0.0};
   addRoadmapWork(
       static_cast<double>(si_->getStateSpace()->validSegmentCount(graph_.state(prev), target)));
   if (si_->checkMotion(graph_.state(prev), target, lv)) {
+    if (distance < 0.0 && existing != prev) distance = si_->distance(graph_.state(prev), target);
     if (existing != kNone) {
-      if (existing != prev)
-        graph_.addEdge(prev, existing, si_->distance(graph_.state(prev), target));
+      if (existing != prev) graph_.addEdge(prev, existing, distance);
       return {existing, true};
     }
-    return {extend(prev, target, targetAnchor), true};
+    return {extend(prev, target, targetAnchor, distance), true};
   }
   ++stats_.rejectedEdges;
   // Algorithm 2: the edge grows up to the last valid configuration.
-  if (lv.second > kTiny && si_->distance(graph_.state(prev), lastValid_.get()) > kTiny) {
-    return {extend(prev, lastValid_.get(), between(prevAnchor, targetAnchor, lv.second)), false};
+  if (lv.second > kTiny) {
+    const double reached = si_->distance(graph_.state(prev), lastValid_.get());
+    if (reached > kTiny) {
+      return {extend(prev, lastValid_.get(), between(prevAnchor, targetAnchor, lv.second), reached),
+              false};
+    }
   }
   return {prev, false};
 }
@@ -491,14 +506,17 @@ bool Level::liftOrder(int order, const ob::PlannerTerminationCondition& ptc) {
     std::size_t idx = order == 0 ? j : (order == 1 ? std::min(j + 1, n) : j + 1);
     const bool last = j + 1 == count;
     const ob::State* target = graph_.state(goal);
+    double distance = -1.0;  // step() computes it
     if (!last) {
       fibreAlongPath(order, idx, false, fibreC_.get());
       quotient_.lift(lower_->graph_.state(P[idx]), fibreC_.get(), qNext_.get());
       target = qNext_.get();
-      if (si_->distance(graph_.state(prev), target) < kTiny) continue;
+      distance = si_->distance(graph_.state(prev), target);
+      if (distance < kTiny) continue;
     }
     const GraphPoint targetAnchor = GraphPoint::atVertex(P[idx]);
-    const auto [v, ok] = step(prev, target, prevAnchor, targetAnchor, last ? goal : kNone);
+    const auto [v, ok] =
+        step(prev, target, prevAnchor, targetAnchor, last ? goal : kNone, distance);
     if (ok) {
       prev = v;
       prevAnchor = targetAnchor;

@@ -88,6 +88,7 @@ class Level {
 
   Roadmap graph_;
   std::shared_ptr<ompl::NearestNeighbors<VertexId>> nn_;
+  std::vector<VertexId> pendingNN_;  // added to the graph, not yet to nn_
   GraphSearch lowerSearch_;  // on G_{k-1}
   GraphSearch selfSearch_;   // on G_k
   VertexId start_{kNone};
@@ -143,19 +144,26 @@ class Level {
                        const ompl::base::PlannerTerminationCondition& ptc);
   void connectAlongGraph(VertexId from, VertexId to);
   /// Adds `state` (reached from vertex `prev`) as a vertex with an edge.
-  VertexId extend(VertexId prev, const ompl::base::State* state, GraphPoint anchor);
+  /// `length`: the distance from prev's state to `state` if known (else < 0).
+  VertexId extend(VertexId prev, const ompl::base::State* state, GraphPoint anchor,
+                  double length = -1.0);
   /// Checks prev -> target; on success adds the target (or links the
   /// existing vertex `existing`); on failure adds the last valid state.
   /// Returns the vertex reached and whether the whole motion was valid.
+  /// `distance`: from prev's state to the target if known (else < 0).
   std::pair<VertexId, bool> step(VertexId prev, const ompl::base::State* target,
-                                 GraphPoint prevAnchor, GraphPoint targetAnchor, VertexId existing);
+                                 GraphPoint prevAnchor, GraphPoint targetAnchor, VertexId existing,
+                                 double distance = -1.0);
   /// A point a fraction f of the way between two points of G_{k-1} that
   /// share an edge (or a vertex).
   GraphPoint between(const GraphPoint& p, const GraphPoint& q, double f) const;
   EdgeId edgeBetween(const Roadmap& g, VertexId a, VertexId b) const;
   bool liftOrder(int order, const ompl::base::PlannerTerminationCondition& ptc);
   void fibreAlongPath(int order, std::size_t waypoint, bool second, ompl::base::State* c);
+  /// Queues v for the nearest-neighbour structure (see flushNN).
   void addToNN(VertexId v);
+  /// Adds the queued vertices to nn_, in the order they were queued.
+  void flushNN();
   void publish();
 };
 
