@@ -336,10 +336,9 @@ VertexId Level::extend(VertexId prev, const ob::State* state, GraphPoint anchor,
 std::pair<VertexId, bool> Level::step(VertexId prev, const ob::State* target, GraphPoint prevAnchor,
                                       GraphPoint targetAnchor, VertexId existing, double distance) {
   std::pair<ob::State*, double> lv{lastValid_.get(), 0.0};
-  addRoadmapWork(
-      static_cast<double>(si_->getStateSpace()->validSegmentCount(graph_.state(prev), target)));
+  if (distance < 0.0) distance = si_->distance(graph_.state(prev), target);
+  addRoadmapWork(segmentWork(distance));
   if (si_->checkMotion(graph_.state(prev), target, lv)) {
-    if (distance < 0.0 && existing != prev) distance = si_->distance(graph_.state(prev), target);
     if (existing != kNone) {
       if (existing != prev) graph_.addEdge(prev, existing, distance);
       return {existing, true};
@@ -356,6 +355,13 @@ std::pair<VertexId, bool> Level::step(VertexId prev, const ob::State* target, Gr
     }
   }
   return {prev, false};
+}
+
+double Level::segmentWork(double distance) const {
+  const ob::StateSpace& space = *si_->getStateSpace();
+  return static_cast<double>(
+      space.getValidSegmentCountFactor() *
+      static_cast<unsigned>(std::ceil(distance / space.getLongestValidSegmentLength())));
 }
 
 void Level::connectStraight(VertexId from, VertexId to, const ob::PlannerTerminationCondition&) {

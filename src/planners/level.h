@@ -150,6 +150,9 @@ class Level {
   /// Checks prev -> target; on success adds the target (or links the
   /// existing vertex `existing`); on failure adds the last valid state.
   /// Returns the vertex reached and whether the whole motion was valid.
+  /// StateSpace::validSegmentCount (OMPL's formula) of a motion whose
+  /// length is already known.
+  double segmentWork(double distance) const;
   /// `distance`: from prev's state to the target if known (else < 0).
   std::pair<VertexId, bool> step(VertexId prev, const ompl::base::State* target,
                                  GraphPoint prevAnchor, GraphPoint targetAnchor, VertexId existing,

@@ -105,33 +105,45 @@ void perturbInBall(const ob::StateSpace& space, ompl::RNG& rng, double radius, o
 
   // All real-vector coordinates (including SE2/SE3 translations) move as one
   // point uniform in the n-ball: Gaussian direction, radius * u^(1/n). The
-  // norm is needed before the first coordinate moves; a copy of the RNG
-  // replays the same Gaussians, so no buffer is needed for any n.
-  const double u = rng.uniform01();
-  ompl::RNG replay = rng;
-  double squaredNorm = 0.0;
+  // norm is needed before the first coordinate moves. Up to kKept Gaussians
+  // are kept on the stack; beyond that a copy of the RNG (a few kilobytes)
+  // replays the same Gaussians. Either way `rng` draws the same numbers.
+  constexpr unsigned kKept = 64;
+  double kept[kKept];
   unsigned n = 0;
-  auto measure = [&](const ob::StateSpace& s, const ob::State*) {
+  auto count = [&](const ob::StateSpace& s, const ob::State*) {
     if (isRealVector(s)) {
-      const unsigned dim = s.getDimension();
-      for (unsigned i = 0; i < dim; ++i) {
-        const double g = replay.gaussian01();
-        squaredNorm += g * g;
-      }
-      n += dim;
+      n += s.getDimension();
     } else if (!isSO2(s) && !isSO3(s)) {
       unsupported(s, "perturbInBall");
     }
   };
-  forEachLeaf(space, static_cast<const ob::State*>(nullptr), measure);
+  forEachLeaf(space, static_cast<const ob::State*>(nullptr), count);
+  const double u = rng.uniform01();
+  const bool keep = n <= kKept;
+  double squaredNorm = 0.0;
+  if (keep) {
+    for (unsigned i = 0; i < n; ++i) {
+      kept[i] = rng.gaussian01();
+      squaredNorm += kept[i] * kept[i];
+    }
+  } else {
+    ompl::RNG replay = rng;
+    for (unsigned i = 0; i < n; ++i) {
+      const double g = replay.gaussian01();
+      squaredNorm += g * g;
+    }
+  }
 
   const double scale =
       (n > 0 && squaredNorm > 0.0) ? radius * std::pow(u, 1.0 / n) / std::sqrt(squaredNorm) : 0.0;
+  unsigned next = 0;
   auto move = [&](const ob::StateSpace& s, ob::State* x) {
     if (isRealVector(s)) {
       double* v = x->as<RealState>()->values;
       const unsigned dim = s.getDimension();
-      for (unsigned i = 0; i < dim; ++i) v[i] += scale * rng.gaussian01();
+      for (unsigned i = 0; i < dim; ++i, ++next)
+        v[i] += scale * (keep ? kept[next] : rng.gaussian01());
     }
   };
   forEachLeaf(space, state, move);
