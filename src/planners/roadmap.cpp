@@ -1,28 +1,103 @@
 #include "qmp/planners/roadmap.h"
 
+#include <algorithm>
+#include <typeinfo>
 #include <utility>
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include "qmp/spaces/quotient_space.h"
 
 namespace qmp::planners {
 
-Roadmap::Roadmap(ompl::base::StateSpacePtr space) : space_(std::move(space)) {}
+namespace {
+
+/// Spaces whose states are exactly RealVectorStateSpace::StateType, and
+/// whose allocState is RealVectorStateSpace's.
+bool plainRealVector(const ompl::base::StateSpace& space) {
+  const auto& type = typeid(space);
+  return (type == typeid(ompl::base::RealVectorStateSpace) ||
+          type == typeid(spaces::BodyPointSpace)) &&
+         space.getDimension() > 0;
+}
+
+}  // namespace
+
+struct Roadmap::RealBlocks {
+  using RealState = ompl::base::RealVectorStateSpace::StateType;
+  static constexpr std::size_t kFirst = 16, kLargest = 1024;  // states per block
+
+  explicit RealBlocks(unsigned n) : dimension(n) {}
+
+  ompl::base::State* next() {
+    if (used == capacity) {
+      capacity = capacity == 0 ? kFirst : std::min(2 * capacity, kLargest);
+      states.push_back(std::make_unique<RealState[]>(capacity));
+      // Uninitialised: every state is written by copyState before use.
+      values.push_back(std::unique_ptr<double[]>(new double[capacity * dimension]));
+      used = 0;
+    }
+    RealState* s = &states.back()[used];
+    s->values = values.back().get() + used * dimension;
+    ++used;
+    return s;
+  }
+
+  unsigned dimension;
+  std::vector<std::unique_ptr<RealState[]>> states;
+  std::vector<std::unique_ptr<double[]>> values;
+  std::size_t used{0}, capacity{0};  // of the last block
+};
+
+Roadmap::Roadmap(ompl::base::StateSpacePtr space) : space_(std::move(space)) {
+  if (plainRealVector(*space_)) real_ = std::make_unique<RealBlocks>(space_->getDimension());
+}
+
+Roadmap::~Roadmap() = default;
+Roadmap::Roadmap(Roadmap&&) noexcept = default;
+Roadmap& Roadmap::operator=(Roadmap&&) noexcept = default;
+
+ompl::base::State* Roadmap::newState() {
+  if (real_) return real_->next();
+  owned_.emplace_back(*space_);
+  return owned_.back().get();
+}
 
 VertexId Roadmap::addVertex(const ompl::base::State* state, GraphPoint anchor) {
   const auto v = static_cast<VertexId>(states_.size());
-  states_.emplace_back(*space_);
-  space_->copyState(states_.back().get(), state);
+  ompl::base::State* copy = newState();
+  space_->copyState(copy, state);
+  states_.push_back(copy);
   anchors_.push_back(anchor);
-  incident_.emplace_back();
+  slots_.emplace_back();
   parent_.push_back(v);
   rank_.push_back(0);
   return v;
+}
+
+void Roadmap::addIncident(VertexId v, EdgeId e) {
+  Slot& s = slots_[v];
+  if (s.size == s.capacity) {
+    const std::uint32_t capacity = s.capacity == 0 ? 2 : 2 * s.capacity;
+    const auto end = static_cast<std::uint32_t>(incidentPool_.size());
+    if (s.capacity > 0 && s.offset + s.capacity == end) {
+      incidentPool_.resize(s.offset + capacity);  // the last slot grows in place
+    } else {
+      incidentPool_.resize(end + capacity);
+      std::copy_n(incidentPool_.begin() + s.offset, s.size, incidentPool_.begin() + end);
+      s.offset = end;
+    }
+    s.capacity = capacity;
+  }
+  incidentPool_[s.offset + s.size++] = e;
 }
 
 EdgeId Roadmap::addEdge(VertexId a, VertexId b, double length) {
   const auto e = static_cast<EdgeId>(edges_.size());
   edges_.push_back({a, b, length});
   edgeLive_.push_back(true);
-  incident_[a].push_back(e);
-  if (b != a) incident_[b].push_back(e);
+  addIncident(a, e);
+  if (b != a) addIncident(b, e);
   ++liveEdges_;
   totalLength_ += length;
   unite(a, b);
@@ -35,11 +110,12 @@ void Roadmap::removeEdge(EdgeId e) {
   --liveEdges_;
   totalLength_ -= edges_[e].length;
   for (VertexId v : {edges_[e].a, edges_[e].b}) {
-    auto& inc = incident_[v];
-    for (std::size_t i = 0; i < inc.size(); ++i) {
+    Slot& s = slots_[v];
+    EdgeId* inc = incidentPool_.data() + s.offset;
+    for (std::uint32_t i = 0; i < s.size; ++i) {
       if (inc[i] == e) {
-        inc[i] = inc.back();
-        inc.pop_back();
+        inc[i] = inc[s.size - 1];
+        --s.size;
         break;
       }
     }
@@ -80,7 +156,7 @@ void Roadmap::rebuildComponents() {
 
 GraphPoint Roadmap::sampleRVE(ompl::RNG& rng) const {
   const auto v = static_cast<VertexId>(rng.uniformInt(0, static_cast<int>(states_.size()) - 1));
-  const auto& inc = incident_[v];
+  const EdgeRange inc = incident(v);
   if (inc.empty()) return GraphPoint::atVertex(v);
   const EdgeId e = inc[rng.uniformInt(0, static_cast<int>(inc.size()) - 1)];
   return GraphPoint::onEdge(e, rng.uniform01());

@@ -4,7 +4,11 @@
 /// Random-Vertex-Edge sampling drawn in place.
 ///
 /// Storage is arena-style: vertices and edges are integer indices into
-/// vectors, and each vertex's state is allocated once when it is added.
+/// vectors. The states of a RealVectorStateSpace live in blocks of the
+/// roadmap's own (one allocation per block, not per vertex); those of other
+/// spaces are allocated once each, when their vertex is added. The incident
+/// edges of all vertices share one pool, so adding an edge allocates
+/// nothing but the pool's amortised growth.
 /// Every vertex of a level k > 1 also records its anchor, the point of the
 /// lower roadmap G_{k-1} that its base configuration was drawn from (a
 /// vertex, or a fraction t along an edge); the graph metric and the graph
@@ -13,6 +17,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include <ompl/base/StateSpace.h>
@@ -39,6 +44,22 @@ struct GraphPoint {
   bool isVertex() const { return vertex != kNone; }
 };
 
+/// The edges incident to one vertex: a view into the roadmap's pool, valid
+/// until the next addEdge or removeEdge.
+class EdgeRange {
+ public:
+  EdgeRange(const std::uint32_t* first, std::size_t size) : first_(first), size_(size) {}
+  const std::uint32_t* begin() const { return first_; }
+  const std::uint32_t* end() const { return first_ + size_; }
+  std::size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  std::uint32_t operator[](std::size_t i) const { return first_[i]; }
+
+ private:
+  const std::uint32_t* first_;
+  std::size_t size_;
+};
+
 class Roadmap {
  public:
   struct Edge {
@@ -47,6 +68,11 @@ class Roadmap {
   };
 
   explicit Roadmap(ompl::base::StateSpacePtr space);
+  ~Roadmap();
+  Roadmap(Roadmap&&) noexcept;
+  Roadmap& operator=(Roadmap&&) noexcept;
+  Roadmap(const Roadmap&) = delete;
+  Roadmap& operator=(const Roadmap&) = delete;
 
   /// Adds a vertex owning a fresh copy of `state`.
   VertexId addVertex(const ompl::base::State* state, GraphPoint anchor = {});
@@ -60,10 +86,13 @@ class Roadmap {
   /// L_k: the sum of all edge lengths.
   double totalLength() const { return totalLength_; }
 
-  const ompl::base::State* state(VertexId v) const { return states_[v].get(); }
+  const ompl::base::State* state(VertexId v) const { return states_[v]; }
   const GraphPoint& anchor(VertexId v) const { return anchors_[v]; }
   const Edge& edge(EdgeId e) const { return edges_[e]; }
-  const std::vector<EdgeId>& incident(VertexId v) const { return incident_[v]; }
+  EdgeRange incident(VertexId v) const {
+    const Slot& s = slots_[v];
+    return {incidentPool_.data() + s.offset, s.size};
+  }
   VertexId other(EdgeId e, VertexId v) const {
     return edges_[e].a == v ? edges_[e].b : edges_[e].a;
   }
@@ -91,10 +120,20 @@ class Roadmap {
   }
 
  private:
+  /// Where a vertex's incident edges lie in incidentPool_.
+  struct Slot {
+    std::uint32_t offset{0}, size{0}, capacity{0};
+  };
+  /// Blocks of RealVectorStateSpace states with their coordinates.
+  struct RealBlocks;
+
   ompl::base::StateSpacePtr space_;
-  std::vector<spaces::OwnedState> states_;
+  std::vector<ompl::base::State*> states_;  // owned by owned_ or real_
+  std::vector<spaces::OwnedState> owned_;   // spaces other than RealVectorStateSpace
+  std::unique_ptr<RealBlocks> real_;        // RealVectorStateSpace
   std::vector<GraphPoint> anchors_;
-  std::vector<std::vector<EdgeId>> incident_;
+  std::vector<Slot> slots_;
+  std::vector<EdgeId> incidentPool_;
   std::vector<Edge> edges_;
   std::vector<bool> edgeLive_;
   mutable std::vector<VertexId> parent_;
@@ -102,6 +141,8 @@ class Roadmap {
   std::size_t liveEdges_{0};
   double totalLength_{0.0};
 
+  ompl::base::State* newState();
+  void addIncident(VertexId v, EdgeId e);
   void unite(VertexId a, VertexId b);
   void rebuildComponents();
 };
