@@ -78,6 +78,7 @@ void Level::endQuery() {
   growsSincePath_ = 0;
   roadmapWork_ = 0.0;
   if (restriction_) restriction_->clear();
+  restrictionResetDue_ = false;
 }
 
 bool Level::connected() const {
@@ -119,7 +120,7 @@ LevelStats Level::stats() const {
   s.edges = graph_.edgeCount();
   s.totalLength = graph_.totalLength();
   s.solved = solved_;
-  if (restriction_ && restriction_->active()) {
+  if (restriction_ && restriction_->active() && !restrictionResetDue_) {
     s.restrictionStartReach = restriction_->startReach();
     s.restrictionGoalReach = restriction_->goalReach();
   }
@@ -195,15 +196,20 @@ void Level::growRestriction() {
 
 void Level::resetRestriction() {
   restrictionGoal_ = lower_->pathGoal_;
-  restriction_->reset(graph_.state(start_), graph_.state(goals_[restrictionGoal_]));
+  restrictionResetDue_ = true;
   roadmapWork_ = 0.0;
 }
 
+void Level::startRestriction() {
+  if (!restrictionResetDue_) return;
+  restriction_->reset(graph_.state(start_), graph_.state(goals_[restrictionGoal_]));
+  restrictionResetDue_ = false;
+}
+
 bool Level::restrictionsTurn() {
-  if (!restriction_ || !restriction_->active() || !lower_->solved_ ||
-      lower_->pathVertices_.empty()) {
-    return false;
-  }
+  if (!restriction_ || !lower_->solved_ || lower_->pathVertices_.empty()) return false;
+  startRestriction();
+  if (!restriction_->active()) return false;
   // The share diminishes with the iterations spent over one p_{k-1}, as
   // the paper's path bias does with its samples: a p_{k-1} without a
   // section leaves the roadmap more and more of the level's turns.
@@ -221,8 +227,11 @@ void Level::onNewLowerPath(const ob::PlannerTerminationCondition& ptc) {
   if (restriction_ && settings_.restriction.share > 0.0) {
     // The trees' states are valid whatever p_{k-1}; they stay unless the
     // new path ends at another goal.
-    if (restriction_->active() && restrictionGoal_ == lower_->pathGoal_) {
-      restriction_->rebase();  // the trees stay; the tube and the share start over
+    if ((restrictionResetDue_ || restriction_->active()) &&
+        restrictionGoal_ == lower_->pathGoal_) {
+      // The trees stay; the tube and the share start over (a reset that is
+      // still due starts them over anyway).
+      if (!restrictionResetDue_) restriction_->rebase();
       roadmapWork_ = 0.0;
     } else {
       resetRestriction();
@@ -504,6 +513,7 @@ bool Level::liftOrder(int order, const ob::PlannerTerminationCondition& ptc) {
   // Fibre last: follow the path with the start fibre, then move it.
   // Together: move the fibre along the path in proportion to its length.
   const std::size_t count = order == 2 ? n : n + 1;
+  graph_.reserveMore(count + 1, count + 1);  // a side step or a blocked end adds one
   VertexId prev = start_;
   GraphPoint prevAnchor = GraphPoint::atVertex(P[0]);
   unsigned blocked = 0;
@@ -558,9 +568,18 @@ bool Level::liftOrder(int order, const ob::PlannerTerminationCondition& ptc) {
 
 void Level::liftLowerPath(const ob::PlannerTerminationCondition& ptc) {
   if (lower_ == nullptr || lower_->pathVertices_.empty()) return;
-  for (int order = 0; order < 3 && !connected() && !ptc; ++order) {
+  // Orders 0, 1, 2; or first the one that lifted the level below, then
+  // the other two.
+  const int first = settings_.liftOrderFromBelow ? lower_->stats_.liftOrder : -1;
+  int orders[3] = {0, 1, 2};
+  if (first > 0) std::rotate(orders, orders + first, orders + first + 1);
+  for (int order : orders) {
+    if (connected() || ptc) break;
     ++stats_.lifts;
-    if (liftOrder(order, ptc)) ++stats_.liftsConnected;
+    if (liftOrder(order, ptc)) {
+      ++stats_.liftsConnected;
+      stats_.liftOrder = order;
+    }
   }
   publish();
 }

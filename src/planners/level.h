@@ -106,6 +106,7 @@ class Level {
 
   LevelStats stats_;
   std::unique_ptr<PathRestriction> restriction_;  // levels k > 1
+  bool restrictionResetDue_{false};               // resetRestriction() not yet applied
   double roadmapWork_{0.0};  // check work of the roadmap since the restriction's reset
   std::vector<const ompl::base::State*> sectionStates_;
   std::vector<double> sectionS_;
@@ -126,8 +127,11 @@ class Level {
   /// One RRT-Connect iteration over p_{k-1}; on success adds the section
   /// found to G_k, which connects start and goal.
   void growRestriction();
-  /// Starts the restriction search over (new p_{k-1}, or after a section).
+  /// Starts the restriction search over (new p_{k-1}, or after a section):
+  /// the trees are rebuilt when the search next runs (startRestriction), so
+  /// that a level solved by lifting never builds them.
   void resetRestriction();
+  void startRestriction();
   /// Whether this growth call goes to the restriction (restrictionShare).
   bool restrictionsTurn();
   /// The goal of this level above the end of p_{k-1}.

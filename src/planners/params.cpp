@@ -203,6 +203,7 @@ void declareParams(ob::ParamSet& set, QMPSettings& settings) {
       set, "connect", settings.connect,
       {{"straight", ConnectStrategy::Straight}, {"graph", ConnectStrategy::Graph}});
   declareBool(set, "lift_path", settings.liftPath);
+  declareBool(set, "lift_order_from_below", settings.liftOrderFromBelow);
   declareBool(set, "connect_within_component", settings.connectWithinComponent);
   set.add(std::make_shared<CheckedParam>(
       "mode",

@@ -251,8 +251,10 @@ bool QMP::Impl::onConnected(const ob::PlannerTerminationCondition& ptc, QMP& pla
     L.updatePath();
     if (active_ < levels_.size()) {
       L.setSolved(true);
-      OMPL_INFORM("%s: %s solved with %zu vertices", planner.getName().c_str(),
-                  levelName(active_ - 1).c_str(), L.graph().vertexCount());
+      if (ompl::msg::getLogLevel() <= ompl::msg::LOG_INFO) {  // the name costs a few strings
+        OMPL_INFORM("%s: %s solved with %zu vertices", planner.getName().c_str(),
+                    levelName(active_ - 1).c_str(), L.graph().vertexCount());
+      }
       activate(active_, ptc);
       continue;
     }

@@ -75,6 +75,26 @@ VertexId Roadmap::addVertex(const ompl::base::State* state, GraphPoint anchor) {
   return v;
 }
 
+namespace {
+template <typename V>
+void reserveFor(V& v, std::size_t more) {
+  const std::size_t need = v.size() + more;
+  if (need > v.capacity()) v.reserve(std::max(need, 2 * v.capacity()));
+}
+}  // namespace
+
+void Roadmap::reserveMore(std::size_t vertices, std::size_t edges) {
+  reserveFor(states_, vertices);
+  if (!real_) reserveFor(owned_, vertices);
+  reserveFor(anchors_, vertices);
+  reserveFor(slots_, vertices);
+  reserveFor(parent_, vertices);
+  reserveFor(rank_, vertices);
+  reserveFor(edges_, edges);
+  reserveFor(edgeLive_, edges);
+  reserveFor(incidentPool_, 2 * edges);
+}
+
 void Roadmap::addIncident(VertexId v, EdgeId e) {
   Slot& s = slots_[v];
   if (s.size == s.capacity) {

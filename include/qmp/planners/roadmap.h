@@ -77,6 +77,9 @@ class Roadmap {
   /// Adds a vertex owning a fresh copy of `state`.
   VertexId addVertex(const ompl::base::State* state, GraphPoint anchor = {});
   EdgeId addEdge(VertexId a, VertexId b, double length);
+  /// Room for `vertices` more vertices and `edges` more edges (capacities
+  /// still grow geometrically, so repeated calls cost amortised O(1)).
+  void reserveMore(std::size_t vertices, std::size_t edges);
   /// Takes an edge out of the graph (a path through it failed a re-check);
   /// components are rebuilt.
   void removeEdge(EdgeId e);
