@@ -463,6 +463,9 @@ bool Level::updatePath() {
   pathGoal_ = nearest;
   selfSearch_.route(GraphPoint::atVertex(goal), route_);
   pathVertices_.clear();
+  pathVertices_.reserve(route_.size() + 2);
+  pathEdges_.reserve(route_.size() + 1);
+  pathPrefix_.reserve(route_.size() + 2);
   pathVertices_.push_back(start_);
   pathVertices_.insert(pathVertices_.end(), route_.begin(), route_.end());
   if (goal != start_) pathVertices_.push_back(goal);
@@ -514,6 +517,8 @@ bool Level::liftOrder(int order, const ob::PlannerTerminationCondition& ptc) {
   // Together: move the fibre along the path in proportion to its length.
   const std::size_t count = order == 2 ? n : n + 1;
   graph_.reserveMore(count + 1, count + 1);  // a side step or a blocked end adds one
+  if (pendingNN_.size() + count + 1 > pendingNN_.capacity())
+    pendingNN_.reserve(std::max(pendingNN_.size() + count + 1, 2 * pendingNN_.capacity()));
   VertexId prev = start_;
   GraphPoint prevAnchor = GraphPoint::atVertex(P[0]);
   unsigned blocked = 0;

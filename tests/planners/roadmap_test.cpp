@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
 
 #include "qmp/planners/graph_search.h"
 #include "qmp/planners/roadmap.h"
@@ -58,6 +59,64 @@ TEST(Roadmap, UnionFindTracksComponentsAndEdgeRemoval) {
   EXPECT_FALSE(g.sameComponent(a, c));
   EXPECT_TRUE(g.sameComponent(a, b));
   EXPECT_DOUBLE_EQ(g.totalLength(), 1.0);
+}
+
+// The incident lists share one pool: lists that grow in turn move within it
+// and keep their edges in insertion order; a removal swaps in the last one.
+TEST(Roadmap, IncidentListsKeepTheirEdgesWhileTheyGrowInTurn) {
+  Roadmap g(plane());
+  std::vector<VertexId> v;
+  for (int i = 0; i < 6; ++i) v.push_back(add(g, i, 0));
+  std::vector<std::vector<qmp::planners::EdgeId>> expected(v.size());
+  for (int round = 0; round < 9; ++round) {
+    for (std::size_t i = 1; i < v.size(); ++i) {
+      const auto e = g.addEdge(v[0], v[i], 1.0 + round);
+      expected[0].push_back(e);
+      expected[i].push_back(e);
+    }
+  }
+  const auto self = g.addEdge(v[2], v[2], 0.0);  // a loop is listed once
+  expected[2].push_back(self);
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const auto inc = g.incident(v[i]);
+    EXPECT_EQ(std::vector<qmp::planners::EdgeId>(inc.begin(), inc.end()), expected[i]) << i;
+  }
+  g.removeEdge(expected[3][1]);
+  auto& list = expected[3];
+  list[1] = list.back();
+  list.pop_back();
+  const auto inc = g.incident(v[3]);
+  EXPECT_EQ(std::vector<qmp::planners::EdgeId>(inc.begin(), inc.end()), list);
+  EXPECT_EQ(g.incident(v[0]).size(), 44u);
+  EXPECT_EQ(g.edgeCount(), 45u);
+}
+
+// States are copies the roadmap owns: in blocks for R^n (across block
+// boundaries, after a reserve too), one by one for other spaces.
+TEST(Roadmap, VerticesOwnCopiesOfTheirStatesInEverySpace) {
+  Roadmap g(plane());
+  g.reserveMore(3, 3);
+  for (int i = 0; i < 100; ++i) add(g, i, -i);
+  for (VertexId i = 0; i < 100; ++i) {
+    const double* x = g.state(i)->as<ob::RealVectorStateSpace::StateType>()->values;
+    EXPECT_EQ(x[0], i);
+    EXPECT_EQ(x[1], -static_cast<double>(i));
+  }
+  auto se2 = std::make_shared<ob::SE2StateSpace>();
+  se2->setBounds(plane()->getBounds());
+  Roadmap h(se2);
+  qmp::spaces::OwnedState s(se2);
+  for (int i = 0; i < 40; ++i) {
+    s.as<ob::SE2StateSpace::StateType>()->setXY(i, 1.0);
+    s.as<ob::SE2StateSpace::StateType>()->setYaw(0.01 * i);
+    h.addVertex(s.get());
+  }
+  s.as<ob::SE2StateSpace::StateType>()->setX(-1.0);  // the roadmap's copies do not follow
+  for (VertexId i = 0; i < 40; ++i) {
+    const auto* x = h.state(i)->as<ob::SE2StateSpace::StateType>();
+    EXPECT_EQ(x->getX(), i);
+    EXPECT_DOUBLE_EQ(x->getYaw(), 0.01 * i);
+  }
 }
 
 // RVE: a uniform vertex, then a uniform incident edge, then a uniform

@@ -16,6 +16,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "qmp/planners/qmp.h"
 #include "qmp/problem/builtin.h"
 #include "qmp/problem/planner_factory.h"
 
@@ -221,6 +222,38 @@ TEST(HypercubeQmp, SolvesLargerHypercubesWithExactlyCertifiedPaths) {
       ASSERT_EQ(planner->solve(checks), ob::PlannerStatus::EXACT_SOLUTION) << name << " " << seed;
       const auto cert = problem.certify(*pdef->getSolutionPath()->as<og::PathGeometric>());
       EXPECT_TRUE(cert.valid) << name << " seed " << seed << ": " << cert.reason;
+    }
+  }
+}
+
+/// The lift tries first the fibre order that lifted the level below: on the
+/// hypercube "fibre last" lifts every level, so from level 3 on each level
+/// needs one lift; without the rule each level first fails "fibre first".
+TEST(HypercubeQmp, EachLevelLiftsFirstInTheOrderThatLiftedTheLevelBelow) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const auto problem = qmp::problem::makeBuiltin("builtin:hypercube-12");
+  for (const std::string rule : {"1", "0"}) {
+    qmp::problem::PlannerOptions options;
+    options.seed = 3;
+    options.params = {{"lift_order_from_below", rule}};
+    auto planner = qmp::problem::makePlanner("qmp", problem, options);
+    auto pdef = std::make_shared<ob::ProblemDefinition>(problem.full());
+    pdef->setStartAndGoalStates(problem.startState(), problem.goalState());
+    planner->setProblemDefinition(pdef);
+    planner->setup();
+    ob::IterationTerminationCondition checks(kQmpChecks);
+    ASSERT_EQ(planner->solve(checks), ob::PlannerStatus::EXACT_SOLUTION) << rule;
+    const auto cert = problem.certify(*pdef->getSolutionPath()->as<og::PathGeometric>());
+    EXPECT_TRUE(cert.valid) << cert.reason;
+    const auto stats = planner->as<qmp::planners::QMP>()->levelStats();
+    ASSERT_EQ(stats.size(), 11u);
+    EXPECT_EQ(stats[1].lifts, 2u) << "level 2 has no order to follow: fibre first, then last";
+    for (std::size_t k = 1; k < stats.size(); ++k) {
+      EXPECT_EQ(stats[k].liftsConnected, 1u) << "level " << k + 1;
+      EXPECT_EQ(stats[k].liftOrder, 1) << "level " << k + 1;
+      if (k >= 2) {
+        EXPECT_EQ(stats[k].lifts, rule == "1" ? 1u : 2u) << "level " << k + 1;
+      }
     }
   }
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <ompl/base/spaces/DiscreteStateSpace.h>
@@ -278,6 +279,34 @@ TEST(PerturbInBall, RepeatsTheSameOffsetsForTheSameSeed) {
     perturbInBall(*space, first, 0.2, a.get());
     perturbInBall(*space, second, 0.2, b.get());
     EXPECT_TRUE(space->equalStates(a.get(), b.get())) << "step " << k;
+  }
+}
+
+// The Gaussians of the direction are kept on the stack up to 64 coordinates
+// and replayed from a copy of the RNG beyond: either way the RNG draws one
+// uniform and n Gaussians, and the point moves by at most the radius.
+TEST(PerturbInBall, DrawsOneUniformAndNGaussiansOnEitherSideOf64Coordinates) {
+  for (unsigned n : {1u, 63u, 64u, 65u, 150u}) {
+    const auto space = realSpace(n, -10.0, 10.0);
+    ompl::RNG rng(17), reference(17);
+    OwnedState x(space), start(space);
+    for (unsigned i = 0; i < n; ++i) start.as<RealState>()->values[i] = 0.5;
+    space->copyState(x.get(), start.get());
+    perturbInBall(*space, rng, 0.3, x.get());
+    EXPECT_LE(space->distance(x.get(), start.get()), 0.3 + 1e-12) << n;
+    EXPECT_GT(space->distance(x.get(), start.get()), 0.0) << n;
+    // The offset is scale * g_i with the reference's Gaussians.
+    const double u = reference.uniform01();
+    std::vector<double> g(n);
+    double norm = 0.0;
+    for (unsigned i = 0; i < n; ++i) {
+      g[i] = reference.gaussian01();
+      norm += g[i] * g[i];
+    }
+    const double scale = 0.3 * std::pow(u, 1.0 / n) / std::sqrt(norm);
+    for (unsigned i = 0; i < n; ++i)
+      EXPECT_DOUBLE_EQ(x.as<RealState>()->values[i], 0.5 + scale * g[i]) << n << " " << i;
+    EXPECT_EQ(rng.uniform01(), reference.uniform01()) << "the RNGs drifted apart at n = " << n;
   }
 }
 
