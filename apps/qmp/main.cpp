@@ -97,7 +97,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("qmp ") + qmp::kVersion);
 
   const std::string problemHelp =
-      "A builtin problem: builtin:hypercube-N (3 <= N <= 300), builtin:planar-arm, "
+      "A builtin problem: builtin:hypercube-N (3 <= N <= 300; levels R2 < R3 < ... < RN), "
+      "builtin:hypercube-N-step-S (levels R2 < R(2+S) < ... < RN), builtin:planar-arm, "
       "builtin:nonsimple, builtin:spurious, builtin:double-l";
 
   qmp::cli::PlanArgs plan;

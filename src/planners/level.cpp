@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 
 #include "qmp/spaces/sampling.h"
@@ -492,18 +493,38 @@ void Level::rejectPathSegment(std::size_t segment) {
 
 // --- lifting the lower path ---------------------------------------------
 
-void Level::fibreAlongPath(int order, std::size_t waypoint, bool /*second*/, ob::State* c) {
-  // Waypoints: 0 fibre first, 1 fibre last, 2 together (see liftOrder).
+std::size_t Level::liftWaypoint(int order, std::size_t j, ob::State* c) const {
+  // 0 fibre first, 1 fibre last, 2 together, 3 fibre last one real
+  // coordinate at a time (see liftOrder).
   const Level& L = *lower_;
-  double s = 0.0;
-  if (order == 0) {
-    s = 1.0;
-  } else if (order == 1) {
-    s = 0.0;
-  } else {
-    s = L.pathLength_ > kTiny ? L.pathPrefix_[waypoint] / L.pathLength_ : 1.0;
+  const std::size_t n = L.pathVertices_.size() - 1;
+  const auto& fibre = *quotient_.fibre();
+  switch (order) {
+    case 0:
+      fibre.interpolate(fibreA_.get(), fibreB_.get(), 1.0, c);
+      return j;
+    case 1:
+      fibre.interpolate(fibreA_.get(), fibreB_.get(), 0.0, c);
+      return std::min(j + 1, n);
+    case 2:
+      fibre.interpolate(fibreA_.get(), fibreB_.get(),
+                        L.pathLength_ > kTiny ? L.pathPrefix_[j + 1] / L.pathLength_ : 1.0, c);
+      return j + 1;
+    default: {
+      fibre.interpolate(fibreA_.get(), fibreB_.get(), 0.0, c);
+      using Real = ob::RealVectorStateSpace::StateType;
+      const double* goal = fibreB_.as<Real>()->values;
+      double* values = c->as<Real>()->values;
+      for (std::size_t i = n; i <= j && i - n < fibre.getDimension(); ++i) values[i - n] = goal[i - n];
+      return std::min(j + 1, n);
+    }
   }
-  quotient_.fibre()->interpolate(fibreA_.get(), fibreB_.get(), s, c);
+}
+
+bool Level::axisOrderApplies() const {
+  const auto& fibre = *quotient_.fibre();
+  return settings_.liftFibreAxes && fibre.getType() == ob::STATE_SPACE_REAL_VECTOR &&
+         !fibre.isCompound() && fibre.getDimension() >= 2;
 }
 
 bool Level::liftOrder(int order, const ob::PlannerTerminationCondition& ptc) {
@@ -515,7 +536,9 @@ bool Level::liftOrder(int order, const ob::PlannerTerminationCondition& ptc) {
   // Fibre first: rotate the fibre at the start, then follow the path.
   // Fibre last: follow the path with the start fibre, then move it.
   // Together: move the fibre along the path in proportion to its length.
-  const std::size_t count = order == 2 ? n : n + 1;
+  // Axes: as fibre last, then move the fibre's coordinates one by one.
+  const std::size_t count =
+      order == 2 ? n : (order == 3 ? n + quotient_.fibre()->getDimension() : n + 1);
   graph_.reserveMore(count + 1, count + 1);  // a side step or a blocked end adds one
   if (pendingNN_.size() + count + 1 > pendingNN_.capacity())
     pendingNN_.reserve(std::max(pendingNN_.size() + count + 1, 2 * pendingNN_.capacity()));
@@ -524,12 +547,11 @@ bool Level::liftOrder(int order, const ob::PlannerTerminationCondition& ptc) {
   unsigned blocked = 0;
   for (std::size_t j = 0; j < count; ++j) {
     if (ptc) return false;
-    std::size_t idx = order == 0 ? j : (order == 1 ? std::min(j + 1, n) : j + 1);
+    const std::size_t idx = liftWaypoint(order, j, fibreC_.get());
     const bool last = j + 1 == count;
     const ob::State* target = graph_.state(goal);
     double distance = -1.0;  // step() computes it
     if (!last) {
-      fibreAlongPath(order, idx, false, fibreC_.get());
       quotient_.lift(lower_->graph_.state(P[idx]), fibreC_.get(), qNext_.get());
       target = qNext_.get();
       distance = si_->distance(graph_.state(prev), target);
@@ -573,12 +595,15 @@ bool Level::liftOrder(int order, const ob::PlannerTerminationCondition& ptc) {
 
 void Level::liftLowerPath(const ob::PlannerTerminationCondition& ptc) {
   if (lower_ == nullptr || lower_->pathVertices_.empty()) return;
-  // Orders 0, 1, 2; or first the one that lifted the level below, then
-  // the other two.
-  const int first = settings_.liftOrderFromBelow ? lower_->stats_.liftOrder : -1;
-  int orders[3] = {0, 1, 2};
+  // Orders 0, 1, 2 (and 3 on a real fibre of two or more coordinates); or
+  // first the one that lifted the level below, then the others.
+  const bool axes = axisOrderApplies();
+  int first = settings_.liftOrderFromBelow ? lower_->stats_.liftOrder : -1;
+  if (first == 3 && !axes) first = -1;
+  int orders[4] = {0, 1, 2, 3};
   if (first > 0) std::rotate(orders, orders + first, orders + first + 1);
   for (int order : orders) {
+    if (order == 3 && !axes) continue;
     if (connected() || ptc) break;
     ++stats_.lifts;
     if (liftOrder(order, ptc)) {

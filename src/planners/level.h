@@ -57,8 +57,9 @@ class Level {
   /// The lower level has a new (or shorter) solution path: restarts the
   /// search of its restriction and lifts it (if lift_path is on).
   void onNewLowerPath(const ompl::base::PlannerTerminationCondition& ptc);
-  /// Lifts the lower level's solution path in the three fibre orders
-  /// (fibre first, fibre last, together), with side steps.
+  /// Lifts the lower level's solution path in the fibre orders (fibre
+  /// first, fibre last, together, and on a real fibre one coordinate at a
+  /// time), with side steps.
   void liftLowerPath(const ompl::base::PlannerTerminationCondition& ptc);
   /// Takes the path's edge `segment` out of G_k after a failed re-check.
   void rejectPathSegment(std::size_t segment);
@@ -166,7 +167,12 @@ class Level {
   GraphPoint between(const GraphPoint& p, const GraphPoint& q, double f) const;
   EdgeId edgeBetween(const Roadmap& g, VertexId a, VertexId b) const;
   bool liftOrder(int order, const ompl::base::PlannerTerminationCondition& ptc);
-  void fibreAlongPath(int order, std::size_t waypoint, bool second, ompl::base::State* c);
+  /// Step j of a lift in `order`: writes its fibre to c and returns the
+  /// index on p_{k-1} of the vertex it lies above.
+  std::size_t liftWaypoint(int order, std::size_t j, ompl::base::State* c) const;
+  /// Whether order 3 (one fibre coordinate at a time) is tried: on a real
+  /// fibre of two or more coordinates, with lift_fibre_axes on.
+  bool axisOrderApplies() const;
   /// Queues v for the nearest-neighbour structure (see flushNN).
   void addToNN(VertexId v);
   /// Adds the queued vertices to nn_, in the order they were queued.

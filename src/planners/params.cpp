@@ -204,6 +204,7 @@ void declareParams(ob::ParamSet& set, QMPSettings& settings) {
       {{"straight", ConnectStrategy::Straight}, {"graph", ConnectStrategy::Graph}});
   declareBool(set, "lift_path", settings.liftPath);
   declareBool(set, "lift_order_from_below", settings.liftOrderFromBelow);
+  declareBool(set, "lift_fibre_axes", settings.liftFibreAxes);
   declareBool(set, "connect_within_component", settings.connectWithinComponent);
   set.add(std::make_shared<CheckedParam>(
       "mode",

@@ -66,7 +66,13 @@ void addInflationNotice(Problem& problem, const std::string& shape, double inscr
 /// Fine resolution (metres) used by the certifiers of metric problems.
 constexpr double kCertifyResolution = 0.002;
 
-Problem makeHypercube(int dimension, const BuiltinOptions& options);
+/// builtin:hypercube-N (step 1: levels R^2 < R^3 < ... < R^N) or
+/// builtin:hypercube-N-step-S (levels R^2 < R^(2+S) < R^(2+2S) < ... < R^N).
+struct HypercubeSpec {
+  int dimension{0};
+  int step{1};
+};
+Problem makeHypercube(const HypercubeSpec& spec, const BuiltinOptions& options);
 Problem makePlanarArm(const BuiltinOptions& options);
 Problem makeNonsimple(const BuiltinOptions& options);
 Problem makeSpurious(const BuiltinOptions& options);

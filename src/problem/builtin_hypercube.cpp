@@ -1,8 +1,9 @@
 // builtin:hypercube-N: the unit cube [0,1]^N whose free space is a corridor
 // of width w along its edges, from the origin to (1, ..., 1): the robot first
-// moves along axis 0, then axis 1, and so on. Level k keeps the first k + 1
-// coordinates (R^2, ..., R^N) and applies the same rule to them, which makes
-// every level's robot nested in the next. The corridor is a union of boxes,
+// moves along axis 0, then axis 1, and so on. A level keeps the first d
+// coordinates and applies the same rule to them, which makes every level's
+// robot nested in the next: d = 2, 3, ..., N (the chain of OMPL's multilevel
+// demos), or with builtin:hypercube-N-step-S, d = 2, 2 + S, 2 + 2S, ..., N. The corridor is a union of boxes,
 // so motions and the certificate are checked exactly (hypercube_corridor.h).
 #include <string>
 
@@ -42,11 +43,14 @@ Level cubeLevel(unsigned dimension) {
 
 }  // namespace
 
-Problem makeHypercube(int dimension, const BuiltinOptions& options) {
+Problem makeHypercube(const HypercubeSpec& spec, const BuiltinOptions& options) {
   Problem p;
-  p.name = "builtin:hypercube-" + std::to_string(dimension);
-  const auto n = static_cast<unsigned>(dimension);
-  for (unsigned k = 2; k <= n; ++k) p.levels.push_back(cubeLevel(k));
+  p.name = "builtin:hypercube-" + std::to_string(spec.dimension);
+  if (spec.step != 1) p.name += "-step-" + std::to_string(spec.step);
+  const auto n = static_cast<unsigned>(spec.dimension);
+  const auto step = static_cast<unsigned>(spec.step);
+  for (unsigned k = 2; k < n; k += step) p.levels.push_back(cubeLevel(k));
+  p.levels.push_back(cubeLevel(n));
   p.start.assign(n, 0.0);
   p.goal.assign(n, 1.0);
   for (unsigned i = 0; i < n; ++i) p.coordinateNames.push_back("q" + std::to_string(i));

@@ -97,6 +97,34 @@ TEST(MakeBuiltin, RejectsHypercubesOutsideThreeToThreeHundredAndUnknownNames) {
   EXPECT_NO_THROW(makeBuiltin("builtin:hypercube-100"));
 }
 
+// builtin:hypercube-N-step-S: levels R^2 < R^(2+S) < ... < R^N, S in [1, N - 2].
+TEST(MakeBuiltin, TheHypercubesLevelStepChoosesTheChainAndIsChecked) {
+  const auto dims = [](const Problem& p) {
+    std::vector<unsigned> d;
+    for (const auto& level : p.levels) d.push_back(level.si->getStateDimension());
+    return d;
+  };
+  EXPECT_EQ(dims(makeBuiltin("builtin:hypercube-10-step-3")), (std::vector<unsigned>{2, 5, 8, 10}));
+  EXPECT_EQ(dims(makeBuiltin("builtin:hypercube-10-step-8")), (std::vector<unsigned>{2, 10}));
+  EXPECT_EQ(dims(makeBuiltin("builtin:hypercube-5-step-1")), dims(makeBuiltin("builtin:hypercube-5")));
+  EXPECT_EQ(makeBuiltin("builtin:hypercube-10-step-3").name, "builtin:hypercube-10-step-3");
+  EXPECT_EQ(makeBuiltin("builtin:hypercube-10-step-1").name, "builtin:hypercube-10");
+  for (const std::string name : {"builtin:hypercube-10-step-0", "builtin:hypercube-10-step-9",
+                                 "builtin:hypercube-10-step-", "builtin:hypercube-10-step-x",
+                                 "builtin:hypercube-3-step-2"}) {
+    try {
+      makeBuiltin(name);
+      ADD_FAILURE() << name << " did not throw";
+    } catch (const qmp::InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(name), std::string::npos) << what;
+      EXPECT_NE(what.find("level step S"), std::string::npos) << what;
+      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
+  }
+  EXPECT_THROW(makeBuiltin("builtin:hypercube-301-step-2"), qmp::InputError);
+}
+
 TEST(MakeBuiltin, FillsLevelsCoordinatesAndHeuristicDefaults) {
   const Problem cube = makeBuiltin("builtin:hypercube-5");
   ASSERT_EQ(cube.levels.size(), 4u);  // R2, R3, R4, R5

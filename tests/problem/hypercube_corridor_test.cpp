@@ -258,4 +258,37 @@ TEST(HypercubeQmp, EachLevelLiftsFirstInTheOrderThatLiftedTheLevelBelow) {
   }
 }
 
+/// On the two levels R^2 < R^30 only the fourth lift order (fibre last, one
+/// coordinate at a time) follows the corridor: orders 0 to 2 fail first.
+/// Without it (lift_fibre_axes=0) no lift connects.
+TEST(HypercubeQmp, TheAxisOrderLiftsAPlanarPathIntoThirtyDimensions) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  const auto problem = qmp::problem::makeBuiltin("builtin:hypercube-30-step-28");
+  for (const std::string axes : {"1", "0"}) {
+    qmp::problem::PlannerOptions options;
+    options.seed = 2;
+    options.params = {{"lift_fibre_axes", axes}};
+    auto planner = qmp::problem::makePlanner("qmp", problem, options);
+    auto pdef = std::make_shared<ob::ProblemDefinition>(problem.full());
+    pdef->setStartAndGoalStates(problem.startState(), problem.goalState());
+    planner->setProblemDefinition(pdef);
+    planner->setup();
+    ob::IterationTerminationCondition checks(kQmpChecks);
+    const auto status = planner->solve(checks);
+    const auto stats = planner->as<qmp::planners::QMP>()->levelStats();
+    ASSERT_EQ(stats.size(), 2u);
+    ASSERT_GE(stats[1].lowerPaths, 1u) << "level 1 found no path within the checks";
+    if (axes == "1") {
+      ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+      const auto cert = problem.certify(*pdef->getSolutionPath()->as<og::PathGeometric>());
+      EXPECT_TRUE(cert.valid) << cert.reason;
+      EXPECT_EQ(stats[1].lifts, 4u);
+      EXPECT_EQ(stats[1].liftOrder, 3);
+    } else {
+      EXPECT_EQ(stats[1].liftsConnected, 0u);
+      EXPECT_EQ(stats[1].lifts % 3, 0u) << "three orders per lower path";
+    }
+  }
+}
+
 }  // namespace

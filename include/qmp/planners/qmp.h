@@ -73,6 +73,9 @@ struct QMPSettings {
   /// lift_order_from_below: the lift tries first the fibre order that
   /// lifted the level below (the others follow in their usual order).
   bool liftOrderFromBelow{true};
+  /// lift_fibre_axes: a fourth lift order on real fibres of two or more
+  /// coordinates: fibre last, one coordinate at a time.
+  bool liftFibreAxes{true};
   unsigned sideStepTries{8};          ///< side_step_tries: side steps per blocked point
   double sideStepRadius{0.25};        ///< side_step_radius: their radius, fibre units
   unsigned maxSideStepPoints{4};      ///< side_step_points: blocked points per lift order
@@ -107,7 +110,7 @@ struct LevelStats {
   std::size_t lowerPaths{0};             ///< lower solution paths p_{k-1} received (new or shorter)
   std::size_t lifts{0};                  ///< attempts to lift the lower path (per order)
   std::size_t liftsConnected{0};         ///< of which connected start and goal
-  int liftOrder{-1};  ///< the fibre order of the last lift that connected (0, 1, 2), or -1
+  int liftOrder{-1};  ///< the fibre order of the last lift that connected (0 to 3), or -1
   std::size_t restrictionIterations{0};  ///< RRT-Connect iterations over p_{k-1}
   std::size_t restrictionConnected{0};   ///< of which connected start and goal
   /// Path parameters reached by the restriction's start and goal trees.
