@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <typeinfo>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
@@ -36,6 +37,8 @@ Level::Level(std::size_t index, ob::SpaceInformationPtr si, Level* lower,
       fibreB_(quotient_.fibre()),
       fibreC_(quotient_.fibre()),
       fibreD_(quotient_.fibre()) {
+  const auto& type = typeid(*si_->getStateSpace());
+  plainRealVector_ = type == typeid(ob::RealVectorStateSpace) || type == typeid(spaces::BodyPointSpace);
   if (lower_ != nullptr) {
     base_ = spaces::OwnedState(lower_->si_->getStateSpace());
     restriction_ = std::make_unique<PathRestriction>(si_, lower_->si_, quotient_, rng_);
@@ -347,7 +350,7 @@ std::pair<VertexId, bool> Level::step(VertexId prev, const ob::State* target, Gr
                                       GraphPoint targetAnchor, VertexId existing, double distance) {
   std::pair<ob::State*, double> lv{lastValid_.get(), 0.0};
   if (distance < 0.0) distance = si_->distance(graph_.state(prev), target);
-  addRoadmapWork(segmentWork(distance));
+  addRoadmapWork(segmentWork(graph_.state(prev), target, distance));
   if (si_->checkMotion(graph_.state(prev), target, lv)) {
     if (existing != kNone) {
       if (existing != prev) graph_.addEdge(prev, existing, distance);
@@ -367,8 +370,11 @@ std::pair<VertexId, bool> Level::step(VertexId prev, const ob::State* target, Gr
   return {prev, false};
 }
 
-double Level::segmentWork(double distance) const {
+double Level::segmentWork(const ob::State* a, const ob::State* b, double distance) const {
   const ob::StateSpace& space = *si_->getStateSpace();
+  if (!plainRealVector_) return static_cast<double>(space.validSegmentCount(a, b));
+  // StateSpace::validSegmentCount, which RealVectorStateSpace keeps, without
+  // computing the distance again.
   return static_cast<double>(
       space.getValidSegmentCountFactor() *
       static_cast<unsigned>(std::ceil(distance / space.getLongestValidSegmentLength())));

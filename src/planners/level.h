@@ -105,6 +105,7 @@ class Level {
   std::size_t pathSamples_{0};  // samples drawn from the lower path
   std::size_t growsSincePath_{0};
 
+  bool plainRealVector_{false};  // the space is a RealVectorStateSpace (or BodyPointSpace)
   LevelStats stats_;
   std::unique_ptr<PathRestriction> restriction_;  // levels k > 1
   bool restrictionResetDue_{false};               // resetRestriction() not yet applied
@@ -155,9 +156,10 @@ class Level {
   /// Checks prev -> target; on success adds the target (or links the
   /// existing vertex `existing`); on failure adds the last valid state.
   /// Returns the vertex reached and whether the whole motion was valid.
-  /// StateSpace::validSegmentCount (OMPL's formula) of a motion whose
-  /// length is already known.
-  double segmentWork(double distance) const;
+  /// StateSpace::validSegmentCount(a, b), from the known distance on a
+  /// RealVectorStateSpace (whose count is OMPL's default formula).
+  double segmentWork(const ompl::base::State* a, const ompl::base::State* b,
+                     double distance) const;
   /// `distance`: from prev's state to the target if known (else < 0).
   std::pair<VertexId, bool> step(VertexId prev, const ompl::base::State* target,
                                  GraphPoint prevAnchor, GraphPoint targetAnchor, VertexId existing,
