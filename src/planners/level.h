@@ -90,8 +90,8 @@ class Level {
   Roadmap graph_;
   std::shared_ptr<ompl::NearestNeighbors<VertexId>> nn_;
   std::vector<VertexId> pendingNN_;  // added to the graph, not yet to nn_
-  GraphSearch lowerSearch_;  // on G_{k-1}
-  GraphSearch selfSearch_;   // on G_k
+  GraphSearch lowerSearch_;          // on G_{k-1}
+  GraphSearch selfSearch_;           // on G_k
   VertexId start_{kNone};
   std::vector<VertexId> goals_;
   std::size_t pathGoal_{0};         // index in goals_ of p_k's end
@@ -158,8 +158,7 @@ class Level {
   /// Returns the vertex reached and whether the whole motion was valid.
   /// StateSpace::validSegmentCount(a, b), from the known distance on a
   /// RealVectorStateSpace (whose count is OMPL's default formula).
-  double segmentWork(const ompl::base::State* a, const ompl::base::State* b,
-                     double distance) const;
+  double segmentWork(const ompl::base::State* a, const ompl::base::State* b, double distance) const;
   /// `distance`: from prev's state to the target if known (else < 0).
   std::pair<VertexId, bool> step(VertexId prev, const ompl::base::State* target,
                                  GraphPoint prevAnchor, GraphPoint targetAnchor, VertexId existing,

@@ -3,8 +3,8 @@
 // moves along axis 0, then axis 1, and so on. A level keeps the first d
 // coordinates and applies the same rule to them, which makes every level's
 // robot nested in the next: d = 2, 3, ..., N (the chain of OMPL's multilevel
-// demos), or with builtin:hypercube-N-step-S, d = 2, 2 + S, 2 + 2S, ..., N. The corridor is a union of boxes,
-// so motions and the certificate are checked exactly (hypercube_corridor.h).
+// demos), or with builtin:hypercube-N-step-S, d = 2, 2 + S, 2 + 2S, ..., N. The corridor is a union
+// of boxes, so motions and the certificate are checked exactly (hypercube_corridor.h).
 #include <string>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>

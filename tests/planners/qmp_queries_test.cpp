@@ -40,8 +40,8 @@ TEST(QMP, EveryParameterHasARangeAndValuesOutsideItAreInputErrorsNamingIt) {
       {"nearest_neighbors", "0"},  {"nearest_neighbors", "5x"},
       {"path_bias", "1.5"},        {"restriction_max_doublings", "31"},
       {"lift_path", "yes"},        {"mode", "fast"},
-      {"lift_order_from_below", "2"}, {"lift_fibre_axes", "on"},
-      {"metric", "geodesic"},      {"candidate_factor", ""}};
+      {"metric", "geodesic"},      {"candidate_factor", ""},
+      {"lift_fibre_axes", "on"},   {"lift_order_from_below", "2"}};
   for (const auto& [key, value] : bad) {
     const std::string before = planner.params().getParam(key)->getValue();
     try {

@@ -106,12 +106,13 @@ TEST(MakeBuiltin, TheHypercubesLevelStepChoosesTheChainAndIsChecked) {
   };
   EXPECT_EQ(dims(makeBuiltin("builtin:hypercube-10-step-3")), (std::vector<unsigned>{2, 5, 8, 10}));
   EXPECT_EQ(dims(makeBuiltin("builtin:hypercube-10-step-8")), (std::vector<unsigned>{2, 10}));
-  EXPECT_EQ(dims(makeBuiltin("builtin:hypercube-5-step-1")), dims(makeBuiltin("builtin:hypercube-5")));
+  EXPECT_EQ(dims(makeBuiltin("builtin:hypercube-5-step-1")),
+            dims(makeBuiltin("builtin:hypercube-5")));
   EXPECT_EQ(makeBuiltin("builtin:hypercube-10-step-3").name, "builtin:hypercube-10-step-3");
   EXPECT_EQ(makeBuiltin("builtin:hypercube-10-step-1").name, "builtin:hypercube-10");
-  for (const std::string name : {"builtin:hypercube-10-step-0", "builtin:hypercube-10-step-9",
-                                 "builtin:hypercube-10-step-", "builtin:hypercube-10-step-x",
-                                 "builtin:hypercube-3-step-2"}) {
+  for (const std::string name :
+       {"builtin:hypercube-10-step-0", "builtin:hypercube-10-step-9", "builtin:hypercube-10-step-",
+        "builtin:hypercube-10-step-x", "builtin:hypercube-3-step-2"}) {
     try {
       makeBuiltin(name);
       ADD_FAILURE() << name << " did not throw";

@@ -69,13 +69,9 @@ struct QMPSettings {
   double pathBias{0.8};               ///< path_bias: heuristic (a), P(sample on p_{k-1}) at first
   double pathBiasDecay{500.0};        ///< path_bias_decay: bias / (1 + n / decay) after n samples
   double epsilon{0.01};               ///< epsilon: heuristic (b), the thickening radius
-  bool liftPath{true};                ///< lift_path: lift p_{k-1} in three fibre orders
-  /// lift_order_from_below: the lift tries first the fibre order that
-  /// lifted the level below (the others follow in their usual order).
-  bool liftOrderFromBelow{true};
-  /// lift_fibre_axes: a fourth lift order on real fibres of two or more
-  /// coordinates: fibre last, one coordinate at a time.
-  bool liftFibreAxes{true};
+  bool liftPath{true};                ///< lift_path: lift p_{k-1} in the fibre orders
+  bool liftOrderFromBelow{true};      ///< lift_order_from_below: first the one that lifted below
+  bool liftFibreAxes{true};           ///< lift_fibre_axes: on real fibres, one axis at a time too
   unsigned sideStepTries{8};          ///< side_step_tries: side steps per blocked point
   double sideStepRadius{0.25};        ///< side_step_radius: their radius, fibre units
   unsigned maxSideStepPoints{4};      ///< side_step_points: blocked points per lift order
@@ -110,7 +106,7 @@ struct LevelStats {
   std::size_t lowerPaths{0};             ///< lower solution paths p_{k-1} received (new or shorter)
   std::size_t lifts{0};                  ///< attempts to lift the lower path (per order)
   std::size_t liftsConnected{0};         ///< of which connected start and goal
-  int liftOrder{-1};  ///< the fibre order of the last lift that connected (0 to 3), or -1
+  int liftOrder{-1};                     ///< order (0 to 3) of the last that connected, or -1
   std::size_t restrictionIterations{0};  ///< RRT-Connect iterations over p_{k-1}
   std::size_t restrictionConnected{0};   ///< of which connected start and goal
   /// Path parameters reached by the restriction's start and goal trees.
