@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <typeinfo>
 
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 
 #include "qmp/spaces/sampling.h"
@@ -35,6 +37,9 @@ Level::Level(std::size_t index, ob::SpaceInformationPtr si, Level* lower,
       fibreB_(quotient_.fibre()),
       fibreC_(quotient_.fibre()),
       fibreD_(quotient_.fibre()) {
+  const auto& type = typeid(*si_->getStateSpace());
+  plainRealVector_ =
+      type == typeid(ob::RealVectorStateSpace) || type == typeid(spaces::BodyPointSpace);
   if (lower_ != nullptr) {
     base_ = spaces::OwnedState(lower_->si_->getStateSpace());
     restriction_ = std::make_unique<PathRestriction>(si_, lower_->si_, quotient_, rng_);
@@ -79,6 +84,7 @@ void Level::endQuery() {
   growsSincePath_ = 0;
   roadmapWork_ = 0.0;
   if (restriction_) restriction_->clear();
+  restrictionResetDue_ = false;
 }
 
 bool Level::connected() const {
@@ -98,7 +104,16 @@ double Level::density() const {
               std::max(lower_->graph_.totalLength(), kTiny));
 }
 
-void Level::addToNN(VertexId v) { nn_->add(v); }
+// Vertices reach the nearest-neighbour structure only when a query needs
+// them: a level solved by lifting its lower path never queries it, and
+// inserting the same vertices in the same order later builds the same
+// structure, so the queries' answers do not change.
+void Level::addToNN(VertexId v) { pendingNN_.push_back(v); }
+
+void Level::flushNN() {
+  for (VertexId v : pendingNN_) nn_->add(v);
+  pendingNN_.clear();
+}
 
 void Level::publish() {
   progress_.vertices.store(graph_.vertexCount(), std::memory_order_relaxed);
@@ -111,7 +126,7 @@ LevelStats Level::stats() const {
   s.edges = graph_.edgeCount();
   s.totalLength = graph_.totalLength();
   s.solved = solved_;
-  if (restriction_ && restriction_->active()) {
+  if (restriction_ && restriction_->active() && !restrictionResetDue_) {
     s.restrictionStartReach = restriction_->startReach();
     s.restrictionGoalReach = restriction_->goalReach();
   }
@@ -187,18 +202,23 @@ void Level::growRestriction() {
 
 void Level::resetRestriction() {
   restrictionGoal_ = lower_->pathGoal_;
-  restriction_->reset(graph_.state(start_), graph_.state(goals_[restrictionGoal_]));
+  restrictionResetDue_ = true;
   roadmapWork_ = 0.0;
 }
 
+void Level::startRestriction() {
+  if (!restrictionResetDue_) return;
+  restriction_->reset(graph_.state(start_), graph_.state(goals_[restrictionGoal_]));
+  restrictionResetDue_ = false;
+}
+
 bool Level::restrictionsTurn() {
-  if (!restriction_ || !restriction_->active() || !lower_->solved_ ||
-      lower_->pathVertices_.empty()) {
-    return false;
-  }
+  if (!restriction_ || !lower_->solved_ || lower_->pathVertices_.empty()) return false;
   // QMP* improves a level's path with its roadmap alone once it has one:
   // the restriction's sections are RRT-Connect paths, not shorter ones.
   if (optimal_ && solved_) return false;
+  startRestriction();
+  if (!restriction_->active()) return false;
   // The share diminishes with the iterations spent over one p_{k-1}, as
   // the paper's path bias does with its samples: a p_{k-1} without a
   // section leaves the roadmap more and more of the level's turns.
@@ -216,8 +236,10 @@ void Level::onNewLowerPath(const ob::PlannerTerminationCondition& ptc) {
   if (restriction_ && settings_.restriction.share > 0.0) {
     // The trees' states are valid whatever p_{k-1}; they stay unless the
     // new path ends at another goal.
-    if (restriction_->active() && restrictionGoal_ == lower_->pathGoal_) {
-      restriction_->rebase();  // the trees stay; the tube and the share start over
+    if ((restrictionResetDue_ || restriction_->active()) && restrictionGoal_ == lower_->pathGoal_) {
+      // The trees stay; the tube and the share start over (a reset that is
+      // still due starts them over anyway).
+      if (!restrictionResetDue_) restriction_->rebase();
       roadmapWork_ = 0.0;
     } else {
       resetRestriction();
@@ -288,6 +310,7 @@ unsigned Level::neighbourCount() const {
 
 void Level::neighbours(VertexId v) {
   ranked_.clear();
+  flushNN();
   if (nn_->size() == 0) return;
   const unsigned R = neighbourCount();
   if (R == 0) return;
@@ -329,32 +352,47 @@ void Level::neighbours(VertexId v) {
   ranked_.resize(keep);
 }
 
-VertexId Level::extend(VertexId prev, const ob::State* state, GraphPoint anchor) {
+VertexId Level::extend(VertexId prev, const ob::State* state, GraphPoint anchor, double length) {
+  if (length < 0.0) length = si_->distance(graph_.state(prev), state);
   const VertexId v = graph_.addVertex(state, anchor);
   addToNN(v);
-  graph_.addEdge(prev, v, si_->distance(graph_.state(prev), state));
+  graph_.addEdge(prev, v, length);
   return v;
 }
 
 std::pair<VertexId, bool> Level::step(VertexId prev, const ob::State* target, GraphPoint prevAnchor,
-                                      GraphPoint targetAnchor, VertexId existing, bool partial) {
+                                      GraphPoint targetAnchor, VertexId existing, bool partial,
+                                      double distance) {
   std::pair<ob::State*, double> lv{lastValid_.get(), 0.0};
-  addRoadmapWork(
-      static_cast<double>(si_->getStateSpace()->validSegmentCount(graph_.state(prev), target)));
+  if (distance < 0.0) distance = si_->distance(graph_.state(prev), target);
+  addRoadmapWork(segmentWork(graph_.state(prev), target, distance));
   if (si_->checkMotion(graph_.state(prev), target, lv)) {
     if (existing != kNone) {
-      if (existing != prev)
-        graph_.addEdge(prev, existing, si_->distance(graph_.state(prev), target));
+      if (existing != prev) graph_.addEdge(prev, existing, distance);
       return {existing, true};
     }
-    return {extend(prev, target, targetAnchor), true};
+    return {extend(prev, target, targetAnchor, distance), true};
   }
   ++stats_.rejectedEdges;
   // Algorithm 2: the edge grows up to the last valid configuration.
-  if (partial && lv.second > kTiny && si_->distance(graph_.state(prev), lastValid_.get()) > kTiny) {
-    return {extend(prev, lastValid_.get(), between(prevAnchor, targetAnchor, lv.second)), false};
+  if (partial && lv.second > kTiny) {
+    const double reached = si_->distance(graph_.state(prev), lastValid_.get());
+    if (reached > kTiny) {
+      return {extend(prev, lastValid_.get(), between(prevAnchor, targetAnchor, lv.second), reached),
+              false};
+    }
   }
   return {prev, false};
+}
+
+double Level::segmentWork(const ob::State* a, const ob::State* b, double distance) const {
+  const ob::StateSpace& space = *si_->getStateSpace();
+  if (!plainRealVector_) return static_cast<double>(space.validSegmentCount(a, b));
+  // StateSpace::validSegmentCount, which RealVectorStateSpace keeps, without
+  // computing the distance again.
+  return static_cast<double>(
+      space.getValidSegmentCountFactor() *
+      static_cast<unsigned>(std::ceil(distance / space.getLongestValidSegmentLength())));
 }
 
 void Level::connectStraight(VertexId from, VertexId to, const ob::PlannerTerminationCondition&) {
@@ -462,6 +500,9 @@ bool Level::updatePath() {
   pathGoal_ = nearest;
   selfSearch_.route(GraphPoint::atVertex(goal), route_);
   pathVertices_.clear();
+  pathVertices_.reserve(route_.size() + 2);
+  pathEdges_.reserve(route_.size() + 1);
+  pathPrefix_.reserve(route_.size() + 2);
   pathVertices_.push_back(start_);
   pathVertices_.insert(pathVertices_.end(), route_.begin(), route_.end());
   if (goal != start_) pathVertices_.push_back(goal);
@@ -487,90 +528,6 @@ void Level::rejectPathSegment(std::size_t segment) {
   pathLength_ = 0.0;
   pathCost_ = 0.0;
   solved_ = false;
-  publish();
-}
-
-// --- lifting the lower path ---------------------------------------------
-
-void Level::fibreAlongPath(int order, std::size_t waypoint, bool /*second*/, ob::State* c) {
-  // Waypoints: 0 fibre first, 1 fibre last, 2 together (see liftOrder).
-  const Level& L = *lower_;
-  double s = 0.0;
-  if (order == 0) {
-    s = 1.0;
-  } else if (order == 1) {
-    s = 0.0;
-  } else {
-    s = L.pathLength_ > kTiny ? L.pathPrefix_[waypoint] / L.pathLength_ : 1.0;
-  }
-  quotient_.fibre()->interpolate(fibreA_.get(), fibreB_.get(), s, c);
-}
-
-bool Level::liftOrder(int order, const ob::PlannerTerminationCondition& ptc) {
-  const auto& P = lower_->pathVertices_;
-  const std::size_t n = P.size() - 1;
-  quotient_.projectFibre(graph_.state(start_), fibreA_.get());
-  const VertexId goal = goalAboveLowerPath();
-  quotient_.projectFibre(graph_.state(goal), fibreB_.get());
-  // Fibre first: rotate the fibre at the start, then follow the path.
-  // Fibre last: follow the path with the start fibre, then move it.
-  // Together: move the fibre along the path in proportion to its length.
-  const std::size_t count = order == 2 ? n : n + 1;
-  VertexId prev = start_;
-  GraphPoint prevAnchor = GraphPoint::atVertex(P[0]);
-  unsigned blocked = 0;
-  for (std::size_t j = 0; j < count; ++j) {
-    if (ptc) return false;
-    std::size_t idx = order == 0 ? j : (order == 1 ? std::min(j + 1, n) : j + 1);
-    const bool last = j + 1 == count;
-    const ob::State* target = graph_.state(goal);
-    if (!last) {
-      fibreAlongPath(order, idx, false, fibreC_.get());
-      quotient_.lift(lower_->graph_.state(P[idx]), fibreC_.get(), qNext_.get());
-      target = qNext_.get();
-      if (si_->distance(graph_.state(prev), target) < kTiny) continue;
-    }
-    const GraphPoint targetAnchor = GraphPoint::atVertex(P[idx]);
-    const auto [v, ok] = step(prev, target, prevAnchor, targetAnchor, last ? goal : kNone);
-    if (ok) {
-      prev = v;
-      prevAnchor = targetAnchor;
-      continue;
-    }
-    // Blocked: side steps in the fibre near the blocking point.
-    if (blocked++ >= settings_.maxSideStepPoints) return false;
-    const GraphPoint blockAnchor = graph_.anchor(v);
-    bool passed = false;
-    for (unsigned t = 0; t < settings_.sideStepTries && !ptc && !passed; ++t) {
-      quotient_.projectFibre(graph_.state(v), fibreD_.get());
-      spaces::perturbInBall(*quotient_.fibre(), rng_, settings_.sideStepRadius, fibreD_.get());
-      quotient_.project(graph_.state(v), base_.get());
-      quotient_.lift(base_.get(), fibreD_.get(), qTmp_.get());
-      if (!si_->isValid(qTmp_.get()) || !si_->checkMotion(graph_.state(v), qTmp_.get()) ||
-          !si_->checkMotion(qTmp_.get(), target)) {
-        continue;
-      }
-      const VertexId side = extend(v, qTmp_.get(), blockAnchor);
-      if (last) {
-        graph_.addEdge(side, goal, si_->distance(qTmp_.get(), target));
-        prev = goal;
-      } else {
-        prev = extend(side, target, targetAnchor);
-      }
-      prevAnchor = targetAnchor;
-      passed = true;
-    }
-    if (!passed) return false;
-  }
-  return connected();
-}
-
-void Level::liftLowerPath(const ob::PlannerTerminationCondition& ptc) {
-  if (lower_ == nullptr || lower_->pathVertices_.empty()) return;
-  for (int order = 0; order < 3 && !connected() && !ptc; ++order) {
-    ++stats_.lifts;
-    if (liftOrder(order, ptc)) ++stats_.liftsConnected;
-  }
   publish();
 }
 

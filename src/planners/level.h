@@ -65,8 +65,9 @@ class Level {
   /// The lower level has a new (or shorter) solution path: restarts the
   /// search of its restriction and lifts it (if lift_path is on).
   void onNewLowerPath(const ompl::base::PlannerTerminationCondition& ptc);
-  /// Lifts the lower level's solution path in the three fibre orders
-  /// (fibre first, fibre last, together), with side steps.
+  /// Lifts the lower level's solution path in the fibre orders (fibre
+  /// first, fibre last, together, and on a real fibre one coordinate at a
+  /// time), with side steps.
   void liftLowerPath(const ompl::base::PlannerTerminationCondition& ptc);
   /// Takes the path's edge `segment` out of G_k after a failed re-check.
   void rejectPathSegment(std::size_t segment);
@@ -105,8 +106,9 @@ class Level {
 
   Roadmap graph_;
   std::shared_ptr<ompl::NearestNeighbors<VertexId>> nn_;
-  GraphSearch lowerSearch_;  // on G_{k-1}
-  GraphSearch selfSearch_;   // on G_k
+  std::vector<VertexId> pendingNN_;  // added to the graph, not yet to nn_
+  GraphSearch lowerSearch_;          // on G_{k-1}
+  GraphSearch selfSearch_;           // on G_k
   VertexId start_{kNone};
   std::vector<VertexId> goals_;
   std::size_t pathGoal_{0};         // index in goals_ of p_k's end
@@ -121,8 +123,10 @@ class Level {
   std::size_t pathSamples_{0};  // samples drawn from the lower path
   std::size_t growsSincePath_{0};
 
+  bool plainRealVector_{false};  // the space is a RealVectorStateSpace (or BodyPointSpace)
   LevelStats stats_;
   std::unique_ptr<PathRestriction> restriction_;  // levels k > 1
+  bool restrictionResetDue_{false};               // resetRestriction() not yet applied
   double roadmapWork_{0.0};  // check work of the roadmap since the restriction's reset
   std::vector<const ompl::base::State*> sectionStates_;
   std::vector<double> sectionS_;
@@ -143,8 +147,11 @@ class Level {
   /// One RRT-Connect iteration over p_{k-1}; on success adds the section
   /// found to G_k, which connects start and goal.
   void growRestriction();
-  /// Starts the restriction search over (new p_{k-1}, or after a section).
+  /// Starts the restriction search over (new p_{k-1}, or after a section):
+  /// the trees are rebuilt when the search next runs (startRestriction), so
+  /// that a level solved by lifting never builds them.
   void resetRestriction();
+  void startRestriction();
   /// Whether this growth call goes to the restriction (restrictionShare).
   bool restrictionsTurn();
   /// The goal of this level above the end of p_{k-1}.
@@ -170,21 +177,35 @@ class Level {
                        const ompl::base::PlannerTerminationCondition& ptc);
   void connectAlongGraph(VertexId from, VertexId to);
   /// Adds `state` (reached from vertex `prev`) as a vertex with an edge.
-  VertexId extend(VertexId prev, const ompl::base::State* state, GraphPoint anchor);
+  /// `length`: the distance from prev's state to `state` if known (else < 0).
+  VertexId extend(VertexId prev, const ompl::base::State* state, GraphPoint anchor,
+                  double length = -1.0);
   /// Checks prev -> target; on success adds the target (or links the
   /// existing vertex `existing`); on failure adds the last valid state.
   /// Returns the vertex reached and whether the whole motion was valid.
-  /// `partial` false: a failed motion adds nothing.
+  /// StateSpace::validSegmentCount(a, b), from the known distance on a
+  /// RealVectorStateSpace (whose count is OMPL's default formula).
+  double segmentWork(const ompl::base::State* a, const ompl::base::State* b, double distance) const;
+  /// `partial` false: a failed motion adds nothing. `distance`: from prev's
+  /// state to the target if known (else < 0).
   std::pair<VertexId, bool> step(VertexId prev, const ompl::base::State* target,
                                  GraphPoint prevAnchor, GraphPoint targetAnchor, VertexId existing,
-                                 bool partial = true);
+                                 bool partial = true, double distance = -1.0);
   /// A point a fraction f of the way between two points of G_{k-1} that
   /// share an edge (or a vertex).
   GraphPoint between(const GraphPoint& p, const GraphPoint& q, double f) const;
   EdgeId edgeBetween(const Roadmap& g, VertexId a, VertexId b) const;
   bool liftOrder(int order, const ompl::base::PlannerTerminationCondition& ptc);
-  void fibreAlongPath(int order, std::size_t waypoint, bool second, ompl::base::State* c);
+  /// Step j of a lift in `order`: writes its fibre to c and returns the
+  /// index on p_{k-1} of the vertex it lies above.
+  std::size_t liftWaypoint(int order, std::size_t j, ompl::base::State* c) const;
+  /// Whether order 3 (one fibre coordinate at a time) is tried: on a real
+  /// fibre of two or more coordinates, with lift_fibre_axes on.
+  bool axisOrderApplies() const;
+  /// Queues v for the nearest-neighbour structure (see flushNN).
   void addToNN(VertexId v);
+  /// Adds the queued vertices to nn_, in the order they were queued.
+  void flushNN();
   void publish();
 };
 
