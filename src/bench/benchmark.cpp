@@ -244,11 +244,16 @@ RunRecord runOnce(const problem::Problem& problem, const std::string& plannerNam
   });
 
   // A planner that improves its path until the time is up leaves a share
-  // of the limit to certification, as in `qmp plan`.
-  const double planningTime = problem::runsToTimeLimit(*planner)
-                                  ? problem::planningTime(options.timeLimit)
-                                  : options.timeLimit;
-  ot::Benchmark::Request request(planningTime, 4096.0, 1);
+  // of the limit to certification, as in `qmp plan`: inside the run when it
+  // certifies there, else by a shorter run.
+  double runTime = options.timeLimit;
+  if (problem::runsToTimeLimit(*planner)) {
+    if (auto* certifying = dynamic_cast<problem::CertifyingPlanner*>(planner.get()))
+      certifying->setPlanningTime(problem::planningTime(options.timeLimit));
+    else
+      runTime = problem::planningTime(options.timeLimit);
+  }
+  ot::Benchmark::Request request(runTime, 4096.0, 1);
   request.displayProgress = false;    // it writes to std::cout
   request.saveConsoleOutput = false;  // it writes a file into the working directory
   request.simplify = options.simplify;

@@ -87,8 +87,12 @@ ob::PlannerStatus CertifyingPlanner::solve(const ob::PlannerTerminationCondition
   record_ = CertifyRecord{};
   const ob::ProblemDefinitionPtr& pdef = getProblemDefinition();
   const Certifier::Stop stop = [&ptc] { return ptc(); };
+  const ob::PlannerTerminationCondition planning =
+      planningTime_ > 0.0 ? ob::plannerOrTerminationCondition(
+                                ptc, ob::timedPlannerTerminationCondition(planningTime_))
+                          : ptc;
   while (true) {
-    const ob::PlannerStatus status = inner_->solve(ptc);
+    const ob::PlannerStatus status = inner_->solve(planning);
     if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) return status;
     ++record_.paths;
     const auto path = std::dynamic_pointer_cast<og::PathGeometric>(pdef->getSolutionPath());

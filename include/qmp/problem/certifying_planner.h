@@ -61,6 +61,10 @@ class CertifyingPlanner : public ompl::base::Planner {
 
   const ompl::base::PlannerPtr& inner() const { return inner_; }
   const CertifyRecord& record() const { return record_; }
+  /// Seconds of each solve() that the inner planner may plan for (<= 0:
+  /// until the termination condition). A planner that improves its path until
+  /// it is stopped leaves the rest of the run to certification this way.
+  void setPlanningTime(double seconds) { planningTime_ = seconds; }
 
  private:
   /// Hands the failed segment to the planner, or clears a planner that
@@ -70,6 +74,7 @@ class CertifyingPlanner : public ompl::base::Planner {
   ompl::base::PlannerPtr inner_;
   Certifier certify_;
   CertifyRecord record_;
+  double planningTime_{0.0};
   /// The motions that failed in this solve(), by their end states.
   std::vector<std::pair<ompl::base::ScopedState<>, ompl::base::ScopedState<>>> rejected_;
 };
