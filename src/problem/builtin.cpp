@@ -63,8 +63,8 @@ detail::HypercubeSpec parseHypercube(const std::string& name) {
 bool isBuiltinName(const std::string& name) { return startsWith(name, kPrefix); }
 
 std::vector<std::string> builtinNames() {
-  return {"builtin:hypercube-N", "builtin:hypercube-N-step-S", "builtin:planar-arm",
-          "builtin:nonsimple",   "builtin:spurious",           "builtin:double-l"};
+  return {"builtin:hypercube-N", "builtin:planar-arm", "builtin:nonsimple", "builtin:spurious",
+          "builtin:double-l"};
 }
 
 Problem makeBuiltin(const std::string& name, const BuiltinOptions& options) {

@@ -18,7 +18,8 @@ struct BuiltinOptions {
 
 /// True if `name` starts with "builtin:".
 bool isBuiltinName(const std::string& name);
-/// The names accepted by makeBuiltin (hypercube listed as "builtin:hypercube-N").
+/// The names accepted by makeBuiltin (hypercube listed as "builtin:hypercube-N",
+/// which also takes the form builtin:hypercube-N-step-S).
 std::vector<std::string> builtinNames();
 /// @throws InputError for an unknown name or an N or S out of range.
 Problem makeBuiltin(const std::string& name, const BuiltinOptions& options = {});
