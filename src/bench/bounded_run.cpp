@@ -13,8 +13,6 @@
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerTerminationCondition.h>
-#include <ompl/geometric/planners/prm/LazyPRM.h>
-#include <ompl/geometric/planners/prm/PRM.h>
 #include <ompl/tools/benchmark/MachineSpecs.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -22,6 +20,7 @@
 #include <ompl/util/Time.h>
 
 #include "qmp/planners/qmp.h"
+#include "qmp/problem/planner_factory.h"
 #include "qmp/spaces/motion_stop.h"
 
 namespace qmp::bench::detail {
@@ -98,8 +97,8 @@ class ProgressSampler {
 };
 
 /// Vertices and edges as PlannerData would count them, where the planner
-/// keeps the counts: PRM (each undirected edge is two of PlannerData's) and
-/// QMP (the sum over its levels).
+/// can tell without a copy: QMP (the sum over its levels) and those of
+/// problem::graphSize.
 std::optional<std::pair<std::size_t, std::size_t>> knownGraphSize(const ob::PlannerPtr& planner) {
   if (const auto qmp = std::dynamic_pointer_cast<planners::QMP>(planner)) {
     std::size_t vertices = 0, edges = 0;
@@ -109,11 +108,7 @@ std::optional<std::pair<std::size_t, std::size_t>> knownGraphSize(const ob::Plan
     }
     return std::make_pair(vertices, edges);
   }
-  if (const auto prm = std::dynamic_pointer_cast<og::PRM>(planner))
-    return std::make_pair(std::size_t{prm->milestoneCount()}, std::size_t{2 * prm->edgeCount()});
-  if (const auto lazy = std::dynamic_pointer_cast<og::LazyPRM>(planner))
-    return std::make_pair(std::size_t{lazy->milestoneCount()}, std::size_t{2 * lazy->edgeCount()});
-  return std::nullopt;
+  return problem::graphSize(planner);
 }
 
 /// Reports an error of a run's step on stderr and to OMPL's log, as OMPL's

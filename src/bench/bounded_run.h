@@ -18,8 +18,8 @@
 // - after the planner, the path's properties are computed only while the
 //   run has time: a check that the end cut short is left out of the run
 //   (an empty value in the log), the simplifier stops at the end;
-// - QMP's and PRM's graph sizes come from their counts, not a copy of
-//   their roadmaps (other planners: OMPL's PlannerData, as before);
+// - QMP's, PRM's and RRTConnect's graph sizes come from their counts, not
+//   a copy of their graphs (other planners: OMPL's PlannerData, as before);
 // - the setup information leaves out what SimpleSetup::print measures by
 //   sampling (1000 states and 1000 motions, seconds with huge bounds);
 // - the machine's CPU information is left to the caller (OMPL runs `lscpu`

@@ -13,8 +13,6 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/SimpleSetup.h>
-#include <ompl/geometric/planners/prm/LazyPRM.h>
-#include <ompl/geometric/planners/prm/PRM.h>
 #include <ompl/geometric/planners/quotientspace/QRRT.h>
 #include <ompl/util/RandomNumbers.h>
 #include <ompl/util/Time.h>
@@ -126,13 +124,8 @@ std::vector<LevelStatistics> levelSizes(const ob::PlannerPtr& planner, const Pro
       sizes.push_back({problem.levels[k].name, static_cast<std::size_t>(nodes[k]), std::nullopt});
     return sizes;
   }
-  // PRM's counts, without copying its roadmap (0.13 s after a 1 s run).
-  if (auto prm = std::dynamic_pointer_cast<og::PRM>(planner)) {
-    sizes.push_back({problem.levels.back().name, prm->milestoneCount(), prm->edgeCount()});
-    return sizes;
-  }
-  if (auto lazy = std::dynamic_pointer_cast<og::LazyPRM>(planner)) {
-    sizes.push_back({problem.levels.back().name, lazy->milestoneCount(), lazy->edgeCount()});
+  if (const auto size = graphSize(planner)) {  // without copying the roadmap
+    sizes.push_back({problem.levels.back().name, size->first, size->second});
     return sizes;
   }
   ob::PlannerData data(problem.full());

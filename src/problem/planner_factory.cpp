@@ -160,6 +160,26 @@ void applyParams(ob::Planner& planner, const std::string& name,
   }
 }
 
+/// OMPL's RRTConnect, which can also count its trees.
+class CountedRRTConnect : public og::RRTConnect {
+ public:
+  using og::RRTConnect::RRTConnect;
+  /// As getPlannerData counts: every motion a vertex, an edge to each
+  /// parent, and the edge that joined the trees.
+  std::pair<std::size_t, std::size_t> size() const {
+    std::size_t vertices = 0, edges = 0;
+    std::vector<Motion*> motions;
+    for (const TreeData& tree : {tStart_, tGoal_}) {
+      if (!tree) continue;
+      tree->list(motions);
+      vertices += motions.size();
+      for (const Motion* m : motions) edges += m->parent != nullptr ? 1 : 0;
+    }
+    if (connectionPoint_.first != nullptr && connectionPoint_.second != nullptr) ++edges;
+    return {vertices, edges};
+  }
+};
+
 ob::PlannerPtr makeBare(const std::string& name, const Problem& problem,
                         const PlannerOptions& options) {
   const ob::SpaceInformationPtr& full = problem.full();
@@ -181,7 +201,7 @@ ob::PlannerPtr makeBare(const std::string& name, const Problem& problem,
   }
   if (name == "prm") return std::make_shared<og::PRM>(full);
   if (name == "lazyprm") return std::make_shared<og::LazyPRM>(full);
-  if (name == "rrtconnect") return std::make_shared<og::RRTConnect>(full);
+  if (name == "rrtconnect") return std::make_shared<CountedRRTConnect>(full);
   if (name == "est") return std::make_shared<og::EST>(full);
   if (name == "kpiece") {
     if (!full->isSetup()) full->setup();
@@ -213,6 +233,15 @@ void ensureDefaultProjection(const ob::StateSpacePtr& space) {
   if (dimension == 0) return;  // nothing to project onto; KPIECE1 will say so
   space->registerDefaultProjection(
       std::make_shared<FirstCoordinatesProjection>(space.get(), dimension));
+}
+
+std::optional<std::pair<std::size_t, std::size_t>> graphSize(const ob::PlannerPtr& planner) {
+  if (const auto prm = std::dynamic_pointer_cast<og::PRM>(planner))
+    return std::make_pair(std::size_t{prm->milestoneCount()}, std::size_t{2 * prm->edgeCount()});
+  if (const auto lazy = std::dynamic_pointer_cast<og::LazyPRM>(planner))
+    return std::make_pair(std::size_t{lazy->milestoneCount()}, std::size_t{2 * lazy->edgeCount()});
+  if (const auto rrt = std::dynamic_pointer_cast<CountedRRTConnect>(planner)) return rrt->size();
+  return std::nullopt;
 }
 
 ob::PlannerPtr makePlanner(const std::string& name, const Problem& problem,

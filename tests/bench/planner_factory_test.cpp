@@ -8,6 +8,7 @@
 #if defined(__SANITIZE_ADDRESS__)
 #include <sanitizer/lsan_interface.h>
 #endif
+#include <ompl/base/PlannerData.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
@@ -159,4 +160,26 @@ TEST(PlannerFactory, QmpSolvesHypercube6WithASeed) {
   qp::PlannerOptions options;
   options.seed = 3;
   EXPECT_TRUE(solves(problem, qp::makePlanner("qmp", problem, options), 20.0));
+}
+
+TEST(PlannerFactory, GraphSizeCountsTheEdgesThatPlannerDataHoldsWithoutACopy) {
+  const qp::Problem problem = qp::makeBuiltin("builtin:hypercube-4");
+  for (const std::string name : {"prm", "lazyprm", "rrtconnect"}) {
+    for (const double seconds : {0.05, 1.0}) {  // cut short, and (likely) solved
+      const ob::PlannerPtr planner = qp::makePlanner(name, problem);
+      solves(problem, planner, seconds);
+      const auto size = qp::graphSize(planner);
+      ASSERT_TRUE(size) << name;
+      ob::PlannerData data(problem.full());
+      planner->getPlannerData(data);
+      EXPECT_EQ(size->second, data.numEdges()) << name << " after " << seconds << " s";
+      if (name == std::string("rrtconnect")) {
+        EXPECT_EQ(size->first, data.numVertices()) << name << " after " << seconds << " s";
+      } else {  // all the milestones; PlannerData leaves out those without an edge
+        EXPECT_GE(size->first, data.numVertices()) << name << " after " << seconds << " s";
+        EXPECT_GT(size->first, 0u) << name;
+      }
+    }
+  }
+  EXPECT_FALSE(qp::graphSize(qp::makePlanner("est", problem)));
 }

@@ -8,10 +8,12 @@
 /// so all planners share one validity checker and one motion validator.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <ompl/base/Planner.h>
@@ -31,6 +33,14 @@ struct PlannerOptions {
 
 /// qmp, prm, lazyprm, rrtconnect, est, kpiece, qrrt.
 std::vector<std::string> plannerNames();
+
+/// Vertices and edges of the planner's graph without copying it
+/// (getPlannerData takes about 5 us a vertex: 0.13 s after a 1 s PRM run),
+/// for the planners that can tell: PRM and LazyPRM (all their milestones,
+/// also those without an edge, which PlannerData leaves out; each
+/// undirected edge twice, as PlannerData holds it) and makePlanner's
+/// RRTConnect (what PlannerData holds). Nothing for the others.
+std::optional<std::pair<std::size_t, std::size_t>> graphSize(const ompl::base::PlannerPtr& planner);
 
 /// @throws InputError for an unknown planner name, an unknown parameter or
 /// a value the parameter rejects (the message lists the known ones), or
