@@ -139,7 +139,7 @@ int runBench(const BenchArgs& args) {
   options.planners = args.planners;
   options.runs = args.runs;
   options.timeLimit = args.timeLimit;
-  options.startedAt = commandStart();
+  options.startedAt = limitOrigin();
   options.seed = args.seed;
   options.quiet = args.quiet;
   options.simplify = args.simplify;

@@ -89,10 +89,15 @@ struct CheckArgs {
   std::vector<std::string> packagePath;  ///< --package-path folders
 };
 
-/// When the process started (problem/process_start.h; static
-/// initialisation if that is unknown): the time limits of `qmp plan` and
-/// `qmp bench` count from it, so that they hold for the whole command.
-std::chrono::steady_clock::time_point commandStart();
+/// What `qmp plan` and `qmp bench` keep of their time limit for writing
+/// their outputs and exiting (10 to 30 ms on the loaded 2-core machine).
+constexpr std::chrono::milliseconds kExitReserve{20};
+
+/// Where the time limits of `qmp plan` and `qmp bench` start: kExitReserve
+/// before the process started (problem/process_start.h; static
+/// initialisation if that is unknown), so that the whole command, its
+/// outputs and exit included, ends by the limit.
+std::chrono::steady_clock::time_point limitOrigin();
 
 /// @throws InputError for a malformed "KEY=VALUE" or a key given twice.
 std::map<std::string, std::string> parseParams(const std::vector<std::string>& params);

@@ -163,9 +163,10 @@ int runQueries(const PlanArgs& args, const problem::Problem& problem,
 
 }  // namespace
 
-std::chrono::steady_clock::time_point commandStart() {
-  static const std::chrono::steady_clock::time_point start = problem::processStart(kStaticInit);
-  return start;
+std::chrono::steady_clock::time_point limitOrigin() {
+  static const std::chrono::steady_clock::time_point origin =
+      problem::processStart(kStaticInit) - kExitReserve;
+  return origin;
 }
 
 std::map<std::string, std::string> parseParams(const std::vector<std::string>& params) {
@@ -188,7 +189,7 @@ int runPlan(const PlanArgs& args) {
     for (const std::string& notice : problem.notices) std::cerr << "qmp: note: " << notice << '\n';
   problem::PlanRequest request = requestOf(args);
   if (!args.queries.empty()) return runQueries(args, problem, request);
-  request.startedAt = commandStart();
+  request.startedAt = limitOrigin();
 
   // Opened before planning, so that a bad path fails before a long run.
   std::optional<OutputFile> file;
