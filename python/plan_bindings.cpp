@@ -309,9 +309,10 @@ void bindPlan(py::module_& m) {
         "Plans several queries, (start, goal) pairs or dicts {name, start, goal} in the "
         "order of problem.start, one after the other with one planner (QMP and PRM "
         "keep their roadmaps; fresh_planner=True makes a new one per query). "
-        "time_limit applies to each query; Ctrl-C stops them and raises KeyboardInterrupt. Returns a list of qmp.PlanResult; a query "
-        "whose start or goal is invalid gets that status. Raises qmp.InputError for a "
-        "query that is not two lists of len(problem.start) numbers.");
+        "time_limit applies to each query; Ctrl-C stops them and raises "
+        "KeyboardInterrupt. Returns a list of qmp.PlanResult; a query whose start or "
+        "goal is invalid gets that status. Raises qmp.InputError for a query that is "
+        "not two lists of len(problem.start) numbers.");
   m.def("bench", &bench, py::arg("problem"),
         py::arg("planners") = std::vector<std::string>{"qmp", "prm", "rrtconnect"},
         py::arg("runs") = 10u, py::arg("time_limit") = 10.0, py::arg("seed") = py::none(),

@@ -53,7 +53,8 @@ class ProgressSampler {
  public:
   ProgressSampler(const ob::Planner::PlannerProgressProperties& properties, double period)
       : properties_(properties),
-        period_(std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period))) {
+        period_(
+            std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(period))) {
     if (!properties_.empty()) thread_ = std::thread([this] { loop(); });
   }
   ~ProgressSampler() { stop(); }
@@ -289,8 +290,8 @@ void BoundedBenchmark::describePath(RunProperties& run, const std::string& prefi
     space->setValidSegmentCountFactor(strict ? 4 * factor : factor);
     const bool valid = path.check();
     space->setValidSegmentCountFactor(factor);
-    if (valid || timeLeft()) run[correct + (strict ? " strict" : "") + " BOOLEAN"] =
-        std::to_string(valid);
+    if (valid || timeLeft())
+      run[correct + (strict ? " strict" : "") + " BOOLEAN"] = std::to_string(valid);
   }
 }
 

@@ -18,7 +18,8 @@ std::optional<unsigned long long> startTicksOf(const std::string& statLine) {
   // Field 3 (the state) is the first after the name; the start time is 22.
   for (int i = 3; i <= 22; ++i)
     if (!(fields >> field)) return std::nullopt;
-  if (field.empty() || field.size() > 19 || field.find_first_not_of("0123456789") != std::string::npos)
+  if (field.empty() || field.size() > 19 ||
+      field.find_first_not_of("0123456789") != std::string::npos)
     return std::nullopt;
   return std::stoull(field);
 }
@@ -33,7 +34,8 @@ std::chrono::steady_clock::time_point processStart(std::chrono::steady_clock::ti
   timespec boot{};
   if (!ticks || hz <= 0 || clock_gettime(CLOCK_BOOTTIME, &boot) != 0) return fallback;
   const auto now = std::chrono::steady_clock::now();
-  const double sinceStart = static_cast<double>(boot.tv_sec) + 1e-9 * static_cast<double>(boot.tv_nsec) -
+  const double sinceStart = static_cast<double>(boot.tv_sec) +
+                            1e-9 * static_cast<double>(boot.tv_nsec) -
                             static_cast<double>(*ticks) / static_cast<double>(hz);
   if (!(sinceStart >= 0.0 && sinceStart < 60.0)) return fallback;
   return now - std::chrono::duration_cast<std::chrono::steady_clock::duration>(

@@ -59,8 +59,8 @@ class StraightPlanner : public ob::Planner {
  public:
   explicit StraightPlanner(const ob::SpaceInformationPtr& si) : ob::Planner(si, "Straight") {}
   ob::PlannerStatus solve(const ob::PlannerTerminationCondition&) override {
-    auto path = std::make_shared<og::PathGeometric>(si_, pdef_->getStartState(0),
-                                                    pdef_->getGoal()->as<ob::GoalState>()->getState());
+    auto path = std::make_shared<og::PathGeometric>(
+        si_, pdef_->getStartState(0), pdef_->getGoal()->as<ob::GoalState>()->getState());
     pdef_->addSolutionPath(path, false, 0.0, getName());
     return ob::PlannerStatus::EXACT_SOLUTION;
   }

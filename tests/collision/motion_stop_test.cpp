@@ -21,7 +21,7 @@ using qmp::collision::DisplacementMotionValidator;
 using qmp::spaces::MotionStop;
 using qmp::spaces::StopScope;
 
-constexpr double kLength = 5e4;     // metres along the line
+constexpr double kLength = 5e4;      // metres along the line
 constexpr double kResolution = 0.1;  // so a motion end to end has 500,000 steps
 constexpr unsigned kSteps = 500'000;
 constexpr unsigned kPoll = MotionStop::kPollInterval;
@@ -34,10 +34,7 @@ struct CountedLine {
   ob::ScopedState<> a, b;
 
   CountedLine()
-      : si(makeSi()),
-        mv(makeValidator(si)),
-        a(si->getStateSpace()),
-        b(si->getStateSpace()) {
+      : si(makeSi()), mv(makeValidator(si)), a(si->getStateSpace()), b(si->getStateSpace()) {
     a[0] = 0.0;
     b[0] = kLength;
   }
@@ -96,9 +93,8 @@ TEST(MotionStop, AStopRequestedDuringAMotionEndsItWithinOnePollInterval) {
   for (const unsigned pollsBeforeStop : {1u, 3u, 40u}) {
     CountedLine line;
     std::atomic<unsigned> polls{0};
-    const StopScope scope({line.si}, [&polls, pollsBeforeStop] {
-      return polls.fetch_add(1) + 1 > pollsBeforeStop;
-    });
+    const StopScope scope(
+        {line.si}, [&polls, pollsBeforeStop] { return polls.fetch_add(1) + 1 > pollsBeforeStop; });
     EXPECT_FALSE(line.mv->checkMotion(line.a.get(), line.b.get()));
     EXPECT_EQ(polls.load(), pollsBeforeStop + 1);
     EXPECT_LE(line.count(), static_cast<std::size_t>(pollsBeforeStop) * kPoll);

@@ -23,8 +23,8 @@ TEST(ProcessStart, ALineThatIsNotAStatLineGivesNothing) {
   EXPECT_FALSE(startTicksOf(""));
   EXPECT_FALSE(startTicksOf("no parenthesis here 1 2 3"));
   EXPECT_FALSE(startTicksOf("1 (x) R 1 2 3"));  // too few fields
-  EXPECT_FALSE(startTicksOf(
-      "1 (x) R 1 1 1 0 -1 4194304 125 0 0 0 0 0 0 0 20 0 1 0 -5 3133440 413"));
+  EXPECT_FALSE(
+      startTicksOf("1 (x) R 1 1 1 0 -1 4194304 125 0 0 0 0 0 0 0 20 0 1 0 -5 3133440 413"));
 }
 
 TEST(ProcessStart, ThisProcessStartedBeforeNowAndNoLaterThanTheFallback) {
