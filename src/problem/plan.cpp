@@ -13,6 +13,7 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/prm/PRM.h>
 #include <ompl/geometric/planners/quotientspace/QRRT.h>
 #include <ompl/util/RandomNumbers.h>
 #include <ompl/util/Time.h>
