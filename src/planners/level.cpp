@@ -430,6 +430,10 @@ GraphPoint Level::between(const GraphPoint& p, const GraphPoint& q, double f) co
 void Level::setMotionCost(MotionCost cost) {
   motionCost_ = std::move(cost);
   edgeCosts_.clear();
+  forgetPathCost();
+}
+
+void Level::forgetPathCost() {
   if (!pathVertices_.empty()) pathCost_ = kInf;  // any path found next is new
 }
 

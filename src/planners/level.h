@@ -62,6 +62,8 @@ class Level {
   /// Ranks paths by the sum of `cost` over their edges instead of by
   /// length (null: by length); the current path counts as new again.
   void setMotionCost(MotionCost cost);
+  /// The current path counts as new at the next updatePath().
+  void forgetPathCost();
   /// The lower level has a new (or shorter) solution path: restarts the
   /// search of its restriction and lifts it (if lift_path is on).
   void onNewLowerPath(const ompl::base::PlannerTerminationCondition& ptc);

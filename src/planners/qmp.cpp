@@ -89,7 +89,7 @@ class QMP::Impl {
   std::size_t active_{0};
   bool initialised_{false};
   bool queryCleared_{false};  // clearQuery() was called: the next solve() starts a new query
-  PathCertifier certifier_;
+  StoppableCertifier certifier_;
   mutable std::vector<spaces::OwnedState> exported_;
 
  private:
@@ -117,7 +117,8 @@ class QMP::Impl {
   bool onConnected(const ob::PlannerTerminationCondition& ptc, QMP& planner);
   /// Re-checks and certifies the full robot's p_K; true if it passed (and
   /// was added to the problem definition, if QMP* found none cheaper).
-  bool offerTopPath(QMP& planner);
+  /// QMP* stops certifying a path after its first at `ptc`.
+  bool offerTopPath(const ob::PlannerTerminationCondition& ptc, QMP& planner);
   /// QMP*: the problem's objective (path length if none), and the top
   /// level's path costs under it.
   void useObjective(QMP& planner);
@@ -302,12 +303,12 @@ bool QMP::Impl::onConnected(const ob::PlannerTerminationCondition& ptc, QMP& pla
       activate(active_, ptc);
       continue;
     }
-    return offerTopPath(planner);
+    return offerTopPath(ptc, planner);
   }
   return false;
 }
 
-bool QMP::Impl::offerTopPath(QMP& planner) {
+bool QMP::Impl::offerTopPath(const ob::PlannerTerminationCondition& ptc, QMP& planner) {
   // The full robot: re-validate the path before anyone sees it.
   Level& L = *levels_.back();
   const auto& si = L.si();
@@ -320,7 +321,15 @@ bool QMP::Impl::offerTopPath(QMP& planner) {
       failed = static_cast<int>(i);
     }
   }
-  if (failed < 0 && certifier_) failed = certifier_(*path);
+  if (failed < 0 && certifier_) {
+    std::function<bool()> stop;
+    if (haveBest_) stop = [&ptc] { return ptc(); };
+    failed = certifier_(*path, stop);
+  }
+  if (failed == kCertificationStopped) {
+    L.forgetPathCost();  // offered again by a later solve()
+    return haveBest_;
+  }
   if (failed >= 0) {
     OMPL_WARN("%s: path segment %d failed the re-check; removing it and searching on",
               planner.getName().c_str(), failed);
@@ -411,7 +420,7 @@ bool QMP::Impl::grow(const ob::PlannerTerminationCondition& ptc, QMP& planner) {
       if (onConnected(ptc, planner) && !star_) return true;
     } else if (best == &top && top.growsSincePathUpdate() >= refreshInterval(top) &&
                top.updatePath()) {
-      offerTopPath(planner);  // QMP*: a shorter path of the full robot
+      offerTopPath(ptc, planner);  // QMP*: a shorter path of the full robot
     }
   }
   return top.solved() || haveBest_;
@@ -548,7 +557,20 @@ void QMP::getPlannerData(ob::PlannerData& data) const {
   impl_->exportData(data);
 }
 
-void QMP::setPathCertifier(PathCertifier certifier) { impl_->certifier_ = std::move(certifier); }
+void QMP::setPathCertifier(PathCertifier certifier) {
+  if (!certifier) {
+    impl_->certifier_ = nullptr;
+    return;
+  }
+  impl_->certifier_ = [certifier = std::move(certifier)](const og::PathGeometric& path,
+                                                         const std::function<bool()>&) {
+    return certifier(path);
+  };
+}
+
+void QMP::setPathCertifier(StoppableCertifier certifier) {
+  impl_->certifier_ = std::move(certifier);
+}
 
 void QMP::setSeed(std::uint_fast32_t seed) { impl_->rng_.setLocalSeed(seed); }
 

@@ -175,8 +175,10 @@ ob::PlannerPtr makeBare(const std::string& name, const Problem& problem,
     // QMP returns only certified paths: a segment that fails the fine
     // re-check leaves the roadmap and the search goes on.
     if (problem.certify) {
-      qmp->setPathCertifier([certify = problem.certify](const ompl::geometric::PathGeometric& p) {
-        const Certificate c = certify(p);
+      qmp->setPathCertifier([certify = problem.certify](const ompl::geometric::PathGeometric& p,
+                                                        const std::function<bool()>& stop) {
+        const Certificate c = certify(p, stop);
+        if (c.stopped) return qmp::planners::kCertificationStopped;
         return c.valid ? -1 : std::max(c.segment, 0);
       });
     }
@@ -214,7 +216,7 @@ std::vector<std::string> plannerNames() {
 }
 
 double planningTime(double limit) {
-  return limit - std::min(0.5 * limit, std::max(0.1 * limit, 0.2));
+  return limit - std::min(0.5 * limit, std::max(0.1 * limit, 0.5));
 }
 
 bool runsToTimeLimit(const ob::Planner& planner) {

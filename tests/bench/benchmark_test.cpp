@@ -119,7 +119,7 @@ TEST_F(BenchmarkTest, CountsARunWhosePathFailsCertificationAsUnsolved) {
 }
 
 TEST_F(BenchmarkTest, AnOptimizingPlannerLeavesAShareOfTheLimitToCertification) {
-  // QMP* improves its path until the planning time is up (1.8 s of 2 s),
+  // QMP* improves its path until the planning time is up (1.5 s of 2 s),
   // so that the certification of the path it ends with fits in.
   const qmp::problem::Problem problem = qmp::problem::makeBuiltin("builtin:hypercube-4");
   qb::BenchOptions options = twoPlanners(1, 2.0);

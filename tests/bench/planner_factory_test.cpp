@@ -78,10 +78,11 @@ TEST(PlannerFactory, MakesEveryOmplPlannerOnTheFullLevelsSpaceInformation) {
   }
 }
 
-TEST(PlannerFactory, AnOptimizingPlannerPlansForAllButATenthOfTheLimitAndAtLeast02s) {
+TEST(PlannerFactory, AnOptimizingPlannerLeavesATenthOfTheLimitButAtLeastHalfASecond) {
   EXPECT_DOUBLE_EQ(qp::planningTime(20.0), 18.0);
-  EXPECT_DOUBLE_EQ(qp::planningTime(2.0), 1.8);
-  EXPECT_DOUBLE_EQ(qp::planningTime(1.0), 0.8);
+  EXPECT_DOUBLE_EQ(qp::planningTime(5.0), 4.5);
+  EXPECT_DOUBLE_EQ(qp::planningTime(2.0), 1.5);
+  EXPECT_DOUBLE_EQ(qp::planningTime(1.0), 0.5);  // at most half the limit
   EXPECT_DOUBLE_EQ(qp::planningTime(0.2), 0.1);
 }
 

@@ -274,6 +274,30 @@ TEST_F(QMPStarTest, ReportsEachCheaperPathToTheCallbackAndReturnsTheCheapest) {
   }
 }
 
+TEST_F(QMPStarTest, CertifiesItsFirstPathToTheEndAndCanStopLaterOnes) {
+  // A certifier that stops whenever it may (as at the termination
+  // condition): the first path is certified without a stop, as by QMP; the
+  // shorter ones are stopped and left out, and the first stays the best.
+  CountedGap run(1);
+  std::vector<std::pair<bool, int>> calls;  // a stop given, the result
+  run.planner.setPathCertifier(
+      [&](const og::PathGeometric& path, const std::function<bool()>& stop) {
+        const int result = stop ? qmp::planners::kCertificationStopped
+                                : firstInvalidSegment(path, run.levels.back(), gapValid);
+        calls.emplace_back(static_cast<bool>(stop), result);
+        return result;
+      });
+  ASSERT_EQ(run.solve(32000), ob::PlannerStatus::EXACT_SOLUTION);
+  std::size_t first = 0;
+  while (first < calls.size() && calls[first].second != -1) ++first;
+  ASSERT_LT(first, calls.size()) << "no path was certified";
+  ASSERT_GT(calls.size(), first + 1) << "no shorter path was offered";
+  for (std::size_t i = 0; i < calls.size(); ++i)
+    EXPECT_EQ(calls[i].first, i > first) << "certification " << i;
+  EXPECT_EQ(run.pdef->getSolutionCount(), 1u);
+  EXPECT_NEAR(run.planner.bestCost(), run.path().length(), 1e-12);
+}
+
 TEST_F(QMPStarTest, ASecondSolveGoesOnFromTheFirst) {
   CountedGap run(4);
   ASSERT_EQ(run.solve(2000), ob::PlannerStatus::EXACT_SOLUTION);

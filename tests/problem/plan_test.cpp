@@ -188,9 +188,9 @@ TEST(Plan, ASimplificationStoppedByTheTimeLimitReportsTheRawPath) {
 TEST(Plan, AnOptimizingPlannerLeavesPartOfTheLimitAndItsPathIsCertified) {
   // QMP*, PRM* and RRT* plan until their termination condition; without
   // the time left to it, the certification would start at the limit and
-  // stop at once. Whether OMPL's planners solve the corridor in 1.8 s is
+  // stop at once. Whether OMPL's planners solve the corridor in 1.5 s is
   // not what is checked; a path they return must be certified. (A process
-  // stalled for longer than the 0.2 s left, on a loaded machine, fails it.)
+  // stalled for longer than the 0.5 s left, on a loaded machine, fails it.)
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   const qp::Problem problem = qp::load("builtin:hypercube-4");
   for (const std::string name : {"qmpstar", "prmstar", "rrtstar"}) {

@@ -102,6 +102,11 @@ struct QMPSettings {
 /// Re-checks a solution of the full robot; returns the index of the first
 /// failing segment, or -1 if the path is certified.
 using PathCertifier = std::function<int(const ompl::geometric::PathGeometric&)>;
+/// The same, looking at `stop` as it goes (empty: never stop); returns
+/// kCertificationStopped if `stop` ended it.
+using StoppableCertifier =
+    std::function<int(const ompl::geometric::PathGeometric&, const std::function<bool()>& stop)>;
+inline constexpr int kCertificationStopped = -2;
 
 /// Statistics of one level, for progress reports and benchmarks.
 struct LevelStats {
@@ -148,6 +153,10 @@ class QMP : public ompl::base::Planner {
   /// A path of the full robot is returned only if this check passes;
   /// otherwise the failing edge leaves the roadmap and the search goes on.
   void setPathCertifier(PathCertifier certifier);
+  /// The same with a certifier that can stop: QMP* stops the certification
+  /// of a shorter path at the termination condition (and keeps its best);
+  /// the first path is certified to the end, as by QMP.
+  void setPathCertifier(StoppableCertifier certifier);
 
   /// Reseeds the planner's own RNG; without it, the RNG is seeded from
   /// ompl::RNG's global seed.

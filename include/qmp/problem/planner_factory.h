@@ -40,7 +40,7 @@ bool runsToTimeLimit(const ompl::base::Planner& planner);
 
 /// How long such a planner plans within a query's time limit of `limit`
 /// seconds, in qmp plan and in qmp bench: the rest, a tenth of the limit but
-/// at least 0.2 s (and at most half the limit), is left for the overshoot of
+/// at least 0.5 s (and at most half the limit), is left for the overshoot of
 /// its last step and the certification (and simplification) of its path.
 double planningTime(double limit);
 
