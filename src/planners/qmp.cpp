@@ -90,7 +90,7 @@ class QMP::Impl {
   std::size_t active_{0};
   bool initialised_{false};
   bool queryCleared_{false};  // clearQuery() was called: the next solve() starts a new query
-  PathCertifier certifier_;
+  StoppableCertifier certifier_;
   mutable std::vector<spaces::OwnedState> exported_;
 
  private:
@@ -118,6 +118,7 @@ class QMP::Impl {
   bool onConnected(const ob::PlannerTerminationCondition& ptc, QMP& planner);
   /// Re-checks and certifies the full robot's p_K; true if it passed (and
   /// was added to the problem definition, if QMP* found none cheaper).
+  /// QMP* stops certifying a path after its first at `ptc`.
   bool offerTopPath(const ob::PlannerTerminationCondition& ptc, QMP& planner);
   /// QMP*: the problem's objective (path length if none), and the top
   /// level's path costs under it.
@@ -323,9 +324,20 @@ bool QMP::Impl::offerTopPath(const ob::PlannerTerminationCondition& ptc, QMP& pl
       failed = static_cast<int>(i);
     }
   }
-  if (failed < 0 && certifier_) failed = certifier_(*path);
-  // A check the stop cut short proves nothing: the segment stays.
-  if (failed >= 0 && ptc) return false;
+  if (failed < 0 && certifier_) {
+    std::function<bool()> stop;
+    if (haveBest_) stop = [&ptc] { return ptc(); };
+    failed = certifier_(*path, stop);
+  }
+  if (failed == kCertificationStopped) {
+    L.forgetPathCost();  // offered again by a later solve()
+    return haveBest_;
+  }
+  // A motion check the stop cut short proves nothing: the segment stays.
+  if (failed >= 0 && ptc) {
+    L.forgetPathCost();
+    return haveBest_;
+  }
   if (failed >= 0) {
     OMPL_WARN("%s: path segment %d failed the re-check; removing it and searching on",
               planner.getName().c_str(), failed);
@@ -556,7 +568,20 @@ void QMP::getPlannerData(ob::PlannerData& data) const {
   impl_->exportData(data);
 }
 
-void QMP::setPathCertifier(PathCertifier certifier) { impl_->certifier_ = std::move(certifier); }
+void QMP::setPathCertifier(PathCertifier certifier) {
+  if (!certifier) {
+    impl_->certifier_ = nullptr;
+    return;
+  }
+  impl_->certifier_ = [certifier = std::move(certifier)](const og::PathGeometric& path,
+                                                         const std::function<bool()>&) {
+    return certifier(path);
+  };
+}
+
+void QMP::setPathCertifier(StoppableCertifier certifier) {
+  impl_->certifier_ = std::move(certifier);
+}
 
 bool QMP::rejectSolutionSegment(const og::PathGeometric& path, std::size_t segment) {
   if (impl_->levels_.empty() || impl_->active_ < impl_->levels_.size()) return false;

@@ -196,8 +196,10 @@ ob::PlannerPtr makeBare(const std::string& name, const Problem& problem,
     // re-check leaves the roadmap and the search goes on. Under certify and
     // retry, the wrapper does this, as for every planner.
     if (problem.certify && !options.certifyAndRetry) {
-      qmp->setPathCertifier([certify = problem.certify](const ompl::geometric::PathGeometric& p) {
-        const Certificate c = certify(p);
+      qmp->setPathCertifier([certify = problem.certify](const ompl::geometric::PathGeometric& p,
+                                                        const std::function<bool()>& stop) {
+        const Certificate c = certify(p, stop);
+        if (c.stopped) return qmp::planners::kCertificationStopped;
         return c.valid ? -1 : std::max(c.segment, 0);
       });
     }
@@ -235,7 +237,7 @@ std::vector<std::string> plannerNames() {
 }
 
 double planningTime(double limit) {
-  return limit - std::min(0.5 * limit, std::max(0.1 * limit, 0.2));
+  return limit - std::min(0.5 * limit, std::max(0.1 * limit, 0.5));
 }
 
 bool runsToTimeLimit(const ob::Planner& planner) {
