@@ -5,15 +5,13 @@
 #include <string>
 
 #include <gtest/gtest.h>
-#if defined(__SANITIZE_ADDRESS__)
-#include <sanitizer/lsan_interface.h>
-#endif
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/spaces/SO2StateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
+#include "../ompl_leaks.h"
 #include "qmp/error.h"
 #include "qmp/planners/qmp.h"
 #include "qmp/problem/builtin.h"
@@ -148,11 +146,9 @@ TEST(PlannerFactory, KpieceSolvesAFreeCompoundOfSO2Spaces) {
 }
 
 TEST(PlannerFactory, QrrtSolvesHypercube4OnTheLevels) {
-#if defined(__SANITIZE_ADDRESS__)
   // OMPL 1.5's QRRTImpl::grow and QuotientSpaceGraph::init leak their
   // configurations (ompl#1309); what the factory's subclass can plug it does.
-  const __lsan::ScopedDisabler ignoreOmplLeaks;
-#endif
+  const qmp::test::OmplLeaksIgnored omplLeaks("qrrt");
   const qp::Problem problem = qp::makeBuiltin("builtin:hypercube-4");
   EXPECT_TRUE(solves(problem, qp::makePlanner("qrrt", problem), 20.0));
 }
@@ -195,6 +191,7 @@ TEST(PlannerFactory, GraphSizeCountsTheEdgesThatPlannerDataHoldsWithoutACopy) {
   const qp::Problem problem = qp::makeBuiltin("builtin:hypercube-4");
   for (const std::string name : {"prm", "lazyprm", "rrtconnect"}) {
     for (const double seconds : {0.05, 1.0}) {  // cut short, and (likely) solved
+      const qmp::test::OmplLeaksIgnored omplLeaks(name);
       const ob::PlannerPtr planner = qp::makePlanner(name, problem);
       solves(problem, planner, seconds);
       const auto size = qp::graphSize(planner);

@@ -12,6 +12,7 @@
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "../ompl_leaks.h"
 #include "qmp/problem/builtin.h"
 #include "qmp/problem/planner_factory.h"
 
@@ -78,6 +79,7 @@ struct Outcome {
 /// 4-dimensional corridor; it has the 3-dimensional one.)
 Outcome planWith(const std::string& name, unsigned failures, const std::shared_ptr<Seen>& seen,
                  std::uint32_t seed = 7) {
+  const qmp::test::OmplLeaksIgnored omplLeaks(name);
   ompl::RNG::setSeed(seed);
   qp::Problem problem =
       qp::makeBuiltin(name == "lazyprm" ? "builtin:hypercube-3" : "builtin:hypercube-4");

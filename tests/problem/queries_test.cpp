@@ -1,16 +1,12 @@
 // problem::planQueries and problem::planRace: several queries on one
 // planner, and one query raced on copies of a problem.
-#include <optional>
 #include <string>
 #include <vector>
-
-#if defined(__SANITIZE_ADDRESS__)
-#include <sanitizer/lsan_interface.h>
-#endif
 
 #include <gtest/gtest.h>
 #include <ompl/util/Console.h>
 
+#include "../ompl_leaks.h"
 #include "plan_test_util.h"
 #include "qmp/error.h"
 #include "qmp/problem/load.h"
@@ -175,12 +171,7 @@ TEST(Queries, EveryPlannerRunsTwoQueriesOnePlannerOrNot) {
   for (const std::string& name : qp::plannerNames()) {
     SCOPED_TRACE(name);
     request.planner = name;
-#if defined(__SANITIZE_ADDRESS__)
-    // OMPL 1.5.2's QRRT and LazyPRM leak states of their graphs (LazyPRM:
-    // CVE-2021-41490); those leaks are OMPL's, not ones for this test to report.
-    std::optional<__lsan::ScopedDisabler> omplLeaks;
-    if (name == "qrrt" || name == "lazyprm") omplLeaks.emplace();
-#endif
+    const qmp::test::OmplLeaksIgnored omplLeaks(name);
     const std::vector<qp::PlanResult> results = qp::planQueries(problem, queries, request);
     ASSERT_EQ(results.size(), 2u);
     const bool kept = results[0].plannerObject == results[1].plannerObject;
