@@ -329,12 +329,10 @@ bool QMP::Impl::offerTopPath(const ob::PlannerTerminationCondition& ptc, QMP& pl
     if (haveBest_) stop = [&ptc] { return ptc(); };
     failed = certifier_(*path, stop);
   }
-  if (failed == kCertificationStopped) {
-    L.forgetPathCost();  // offered again by a later solve()
-    return haveBest_;
-  }
-  // A motion check the stop cut short proves nothing: the segment stays.
-  if (failed >= 0 && ptc) {
+  // A certification, or a motion check, that the stop cut short proves
+  // nothing: the segment stays, and the path is offered again by a later
+  // solve().
+  if (failed == kCertificationStopped || (failed >= 0 && ptc)) {
     L.forgetPathCost();
     return haveBest_;
   }
