@@ -5,7 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -204,6 +207,30 @@ TEST(HypercubeCertificate, IsExactAndNamesTheSegmentThatCutsACorner) {
   EXPECT_TRUE(p.certify(path, [] { return true; }).stopped);
 }
 
+/// QMP on `problem` with `seed` and parameter overrides, solved within
+/// kQmpChecks termination checks.
+struct QmpRun {
+  ob::PlannerPtr planner;
+  ob::ProblemDefinitionPtr pdef;
+  ob::PlannerStatus status;
+};
+
+QmpRun solveWithinChecks(const qmp::problem::Problem& problem, unsigned seed,
+                         std::map<std::string, std::string> params) {
+  qmp::problem::PlannerOptions options;
+  options.seed = seed;
+  options.params = std::move(params);
+  QmpRun run;
+  run.planner = qmp::problem::makePlanner("qmp", problem, options);
+  run.pdef = std::make_shared<ob::ProblemDefinition>(problem.full());
+  run.pdef->setStartAndGoalStates(problem.startState(), problem.goalState());
+  run.planner->setProblemDefinition(run.pdef);
+  run.planner->setup();
+  ob::IterationTerminationCondition checks(kQmpChecks);
+  run.status = run.planner->solve(checks);
+  return run;
+}
+
 /// QMP on hypercubes up to 60-D: 3 seeds each within a count of
 /// termination checks; every path passes the exact certificate.
 TEST(HypercubeQmp, SolvesLargerHypercubesWithExactlyCertifiedPaths) {
@@ -211,16 +238,9 @@ TEST(HypercubeQmp, SolvesLargerHypercubesWithExactlyCertifiedPaths) {
   for (const std::string name : {"builtin:hypercube-20", "builtin:hypercube-60"}) {
     const auto problem = qmp::problem::makeBuiltin(name);
     for (unsigned seed = 1; seed <= 3; ++seed) {
-      qmp::problem::PlannerOptions options;
-      options.seed = seed;
-      auto planner = qmp::problem::makePlanner("qmp", problem, options);
-      auto pdef = std::make_shared<ob::ProblemDefinition>(problem.full());
-      pdef->setStartAndGoalStates(problem.startState(), problem.goalState());
-      planner->setProblemDefinition(pdef);
-      planner->setup();
-      ob::IterationTerminationCondition checks(kQmpChecks);
-      ASSERT_EQ(planner->solve(checks), ob::PlannerStatus::EXACT_SOLUTION) << name << " " << seed;
-      const auto cert = problem.certify(*pdef->getSolutionPath()->as<og::PathGeometric>());
+      const QmpRun run = solveWithinChecks(problem, seed, {});
+      ASSERT_EQ(run.status, ob::PlannerStatus::EXACT_SOLUTION) << name << " " << seed;
+      const auto cert = problem.certify(*run.pdef->getSolutionPath()->as<og::PathGeometric>());
       EXPECT_TRUE(cert.valid) << name << " seed " << seed << ": " << cert.reason;
     }
   }
@@ -233,19 +253,11 @@ TEST(HypercubeQmp, EachLevelLiftsFirstInTheOrderThatLiftedTheLevelBelow) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   const auto problem = qmp::problem::makeBuiltin("builtin:hypercube-12");
   for (const std::string rule : {"1", "0"}) {
-    qmp::problem::PlannerOptions options;
-    options.seed = 3;
-    options.params = {{"lift_order_from_below", rule}};
-    auto planner = qmp::problem::makePlanner("qmp", problem, options);
-    auto pdef = std::make_shared<ob::ProblemDefinition>(problem.full());
-    pdef->setStartAndGoalStates(problem.startState(), problem.goalState());
-    planner->setProblemDefinition(pdef);
-    planner->setup();
-    ob::IterationTerminationCondition checks(kQmpChecks);
-    ASSERT_EQ(planner->solve(checks), ob::PlannerStatus::EXACT_SOLUTION) << rule;
-    const auto cert = problem.certify(*pdef->getSolutionPath()->as<og::PathGeometric>());
+    const QmpRun run = solveWithinChecks(problem, 3, {{"lift_order_from_below", rule}});
+    ASSERT_EQ(run.status, ob::PlannerStatus::EXACT_SOLUTION) << rule;
+    const auto cert = problem.certify(*run.pdef->getSolutionPath()->as<og::PathGeometric>());
     EXPECT_TRUE(cert.valid) << cert.reason;
-    const auto stats = planner->as<qmp::planners::QMP>()->levelStats();
+    const auto stats = run.planner->as<qmp::planners::QMP>()->levelStats();
     ASSERT_EQ(stats.size(), 11u);
     EXPECT_EQ(stats[1].lifts, 2u) << "level 2 has no order to follow: fibre first, then last";
     for (std::size_t k = 1; k < stats.size(); ++k) {
@@ -265,22 +277,13 @@ TEST(HypercubeQmp, TheAxisOrderLiftsAPlanarPathIntoThirtyDimensions) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   const auto problem = qmp::problem::makeBuiltin("builtin:hypercube-30-step-28");
   for (const std::string axes : {"1", "0"}) {
-    qmp::problem::PlannerOptions options;
-    options.seed = 2;
-    options.params = {{"lift_fibre_axes", axes}};
-    auto planner = qmp::problem::makePlanner("qmp", problem, options);
-    auto pdef = std::make_shared<ob::ProblemDefinition>(problem.full());
-    pdef->setStartAndGoalStates(problem.startState(), problem.goalState());
-    planner->setProblemDefinition(pdef);
-    planner->setup();
-    ob::IterationTerminationCondition checks(kQmpChecks);
-    const auto status = planner->solve(checks);
-    const auto stats = planner->as<qmp::planners::QMP>()->levelStats();
+    const QmpRun run = solveWithinChecks(problem, 2, {{"lift_fibre_axes", axes}});
+    const auto stats = run.planner->as<qmp::planners::QMP>()->levelStats();
     ASSERT_EQ(stats.size(), 2u);
     ASSERT_GE(stats[1].lowerPaths, 1u) << "level 1 found no path within the checks";
     if (axes == "1") {
-      ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
-      const auto cert = problem.certify(*pdef->getSolutionPath()->as<og::PathGeometric>());
+      ASSERT_EQ(run.status, ob::PlannerStatus::EXACT_SOLUTION);
+      const auto cert = problem.certify(*run.pdef->getSolutionPath()->as<og::PathGeometric>());
       EXPECT_TRUE(cert.valid) << cert.reason;
       EXPECT_EQ(stats[1].lifts, 4u);
       EXPECT_EQ(stats[1].liftOrder, 3);
