@@ -166,9 +166,10 @@ std::string logSafe(std::string text) {
 /// The run properties of a CertifyingPlanner's last solve(): its retries
 /// and, when it returned a path, whether one was certified. A simplified
 /// path (Benchmark simplifies after solve(), at the planning resolution) is
-/// certified too, within what is left of the time limit; its length counts
-/// only if it passes.
-void recordCertification(const problem::Problem& problem, double timeLimit, const ob::Planner& p,
+/// certified too, by the run's end `end`; its length counts only if it
+/// passes.
+void recordCertification(const problem::Problem& problem,
+                         std::chrono::steady_clock::time_point end, const ob::Planner& p,
                          Properties& run) {
   const auto* certifying = dynamic_cast<const problem::CertifyingPlanner*>(&p);
   if (certifying == nullptr) return;  // the problem has no certifier
@@ -187,12 +188,7 @@ void recordCertification(const problem::Problem& problem, double timeLimit, cons
   if (!readBool(run, kSolvedKey) || !run.count(kSimplifiedLengthKey)) return;
   const auto path = std::dynamic_pointer_cast<og::PathGeometric>(
       certifying->getProblemDefinition()->getSolutionPath());
-  const double used = readReal(run, kTimeKey).value_or(timeLimit);
-  const auto deadline = std::chrono::steady_clock::now() +
-                        std::chrono::duration<double>(std::max(0.0, timeLimit - used));
-  const problem::Certifier::Stop stop = [deadline] {
-    return std::chrono::steady_clock::now() >= deadline;
-  };
+  const problem::Certifier::Stop stop = [end] { return std::chrono::steady_clock::now() >= end; };
   run[kSimplifiedCertifiedKey] = path && problem.certify(*path, stop).valid ? "1" : "0";
 }
 
@@ -237,10 +233,9 @@ RunRecord runOnce(const problem::Problem& problem, const std::string& plannerNam
   });
   // The planner certifies and retries inside its timed solve()
   // (certifying_planner.h); this records what it did.
-  const double timeLimit = options.timeLimit;
-  benchmark.setPostRunEvent([&problem, timeLimit](const ob::PlannerPtr& p,
-                                                  ot::Benchmark::RunProperties& run) {
-    recordCertification(problem, timeLimit, *p, run);
+  benchmark.setPostRunEvent([&problem, &benchmark](const ob::PlannerPtr& p,
+                                                   ot::Benchmark::RunProperties& run) {
+    recordCertification(problem, benchmark.runEnd(), *p, run);
   });
 
   // A planner that improves its path until the time is up leaves a share
